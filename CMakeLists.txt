@@ -1,0 +1,50 @@
+cmake_minimum_required(VERSION 3.25)
+project(Tether VERSION 0.1.0 LANGUAGES C CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(TETHER_NATIVE "Optimise for this machine's CPU (-march=native)" ON)
+option(TETHER_TESTS "Build the tests and benchmarks" ON)
+if(TETHER_NATIVE)
+  add_compile_options($<$<CONFIG:Release>:-march=native>)
+endif()
+add_compile_options(-Wall -Wextra)
+
+include(GNUInstallDirs)
+# Same layout in the build tree and under an install prefix, so the
+# executable finds its plugins and scene library relative to itself.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(TETHER_PLUGIN_DIR_REL lib/tether/plugins)
+set(TETHER_SCRIPT_DIR_REL share/tether/scripts)
+set(TETHER_PLUGIN_OUTPUT_DIR ${CMAKE_BINARY_DIR}/${TETHER_PLUGIN_DIR_REL})
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LUA REQUIRED IMPORTED_TARGET lua5.4)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(ccd CONFIG REQUIRED)
+
+add_library(tether_plugin_api INTERFACE)
+add_library(Tether::plugin_api ALIAS tether_plugin_api)
+target_include_directories(tether_plugin_api INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/runtime/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+
+include(cmake/TetherPlugin.cmake)
+
+add_subdirectory(runtime)
+add_subdirectory(plugins)
+
+install(DIRECTORY scripts/ DESTINATION ${TETHER_SCRIPT_DIR_REL})
+install(DIRECTORY runtime/include/tether DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+
+if(TETHER_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

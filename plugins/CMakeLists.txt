@@ -1,0 +1,5 @@
+add_subdirectory(verlet)
+add_subdirectory(stick)
+add_subdirectory(pin)
+add_subdirectory(box_world)
+add_subdirectory(plane)
