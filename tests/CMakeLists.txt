@@ -1,0 +1,5 @@
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+include(GoogleTest)
+
+add_subdirectory(plugins)
