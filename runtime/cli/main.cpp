@@ -1,0 +1,32 @@
+// tether: runs Lua scenes, scene tests, and lists plugins.
+#include "cli/commands.h"
+
+#include <cstdio>
+#include <cstring>
+
+static const char *usage =
+    "usage: tether <command> [options]\n"
+    "\n"
+    "  run SCENE.lua [--steps N] [--set key=value]... [--json]\n"
+    "        build the scene's world and step it N times (default 600)\n"
+    "  test [PATH...]\n"
+    "        run scene tests (*_test.lua files, directories searched); ends with 'N passed, N failed'\n"
+    "  plugins\n"
+    "        list the plugins found, their kinds and parameter schemas\n"
+    "\n"
+    "Plugins are found in the directories of TETHER_PLUGIN_PATH (':'-separated), then in\n"
+    "<executable>/../lib/tether/plugins.\n";
+
+int main(int argc, char **argv) {
+    if (argc < 2 || !std::strcmp(argv[1], "help") || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
+        std::fputs(usage, argc < 2 ? stderr : stdout);
+        return argc < 2 ? 2 : 0;
+    }
+    const tether::cli::Arguments args(argv + 2, argv + argc);
+    const std::string command = argv[1];
+    if (command == "run") return tether::cli::run_command(args);
+    if (command == "test") return tether::cli::test_command(args);
+    if (command == "plugins") return tether::cli::plugins_command(args);
+    std::fprintf(stderr, "tether: unknown command '%s'\n\n%s", argv[1], usage);
+    return 2;
+}

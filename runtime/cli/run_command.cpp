@@ -1,0 +1,114 @@
+#include "cli/commands.h"
+#include "cli/json_writer.h"
+#include "lua/lua_host.h"
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+
+namespace tether::cli {
+
+namespace {
+
+struct RunOptions {
+    std::string scene;
+    long long steps = 600;
+    bool json = false;
+    lua::Args set;
+};
+
+bool parse(const Arguments &args, RunOptions *o, std::string *error) {
+    for (size_t i = 0; i < args.size(); ++i) {
+        const std::string &a = args[i];
+        auto next = [&](const char *what) -> const std::string * {
+            if (i + 1 >= args.size()) {
+                *error = a + " needs " + what;
+                return nullptr;
+            }
+            return &args[++i];
+        };
+        if (a == "--json") {
+            o->json = true;
+        } else if (a == "--steps") {
+            const std::string *v = next("a step count");
+            if (!v) return false;
+            char *end = nullptr;
+            o->steps = std::strtoll(v->c_str(), &end, 10);
+            if (v->empty() || *end || o->steps < 0) return *error = "--steps " + *v + ": expected a whole number ≥ 0", false;
+        } else if (a == "--set") {
+            const std::string *v = next("key=value");
+            if (!v) return false;
+            const size_t eq = v->find('=');
+            if (eq == std::string::npos || eq == 0) return *error = "--set " + *v + ": expected key=value", false;
+            o->set[v->substr(0, eq)] = v->substr(eq + 1);
+        } else if (a.rfind("--", 0) == 0) {
+            return *error = "unknown option " + a, false;
+        } else if (o->scene.empty()) {
+            o->scene = a;
+        } else {
+            return *error = "more than one scene given: " + o->scene + " and " + a, false;
+        }
+    }
+    if (o->scene.empty()) return *error = "no scene given (tether run SCENE.lua)", false;
+    return true;
+}
+
+void print_json(const RunOptions &o, const Stats &s, const std::vector<std::string> &plugins, double ms_per_step) {
+    JsonWriter j;
+    j.begin().key("scene").value(o.scene).key("steps").value(s.steps).key("particles").value(s.particles);
+    j.key("constraints").begin();
+    for (const auto &[kind, n] : s.constraints) j.key(kind).value(n);
+    j.end().key("colliders").begin();
+    for (const auto &[kind, n] : s.colliders) j.key(kind).value(n);
+    j.end().key("inert_constraints").value(s.inert_constraints);
+    j.key("plugins_loaded").begin_array();
+    for (const std::string &p : plugins) j.value(p);
+    j.end_array();
+    j.key("ms_per_step").value(ms_per_step).key("max_stretch").value(s.max_stretch);
+    j.key("rms_stretch").value(s.rms_stretch).key("kinetic_energy").value(s.kinetic_energy);
+    j.key("potential_energy").value(s.potential_energy).key("has_nan").value(s.has_nan);
+    j.key("contacts").value(s.contacts).key("max_penetration").value(s.max_penetration);
+    j.end();
+    std::cout << j.str() << "\n";
+}
+
+void print_summary(const RunOptions &o, const Stats &s, const std::vector<std::string> &plugins, double ms_per_step) {
+    std::printf("%s: %llu steps, %u particles, constraints:", o.scene.c_str(), (unsigned long long)s.steps, s.particles);
+    for (const auto &[kind, n] : s.constraints) std::printf(" %s %u", kind.c_str(), n);
+    if (s.inert_constraints) std::printf(" (%u between immovable particles, never projected)", s.inert_constraints);
+    std::printf("\n  %.3f ms/step; stretch rms %.4g max %.4g; energy kinetic %.6g J potential %.6g J%s\n", ms_per_step,
+                s.rms_stretch, s.max_stretch, s.kinetic_energy, s.potential_energy, s.has_nan ? "; NaN found" : "");
+    if (!s.colliders.empty()) std::printf("  contacts %zu, max penetration %.4g m\n", s.contacts, s.max_penetration);
+    std::printf("  plugins loaded:");
+    for (const std::string &p : plugins) std::printf(" %s", p.c_str());
+    std::printf("\n");
+}
+
+}  // namespace
+
+int run_command(const Arguments &args) {
+    RunOptions o;
+    std::string error;
+    if (!parse(args, &o, &error)) {
+        std::cerr << "tether run: " << error << "\n";
+        return 2;
+    }
+    PluginCatalog catalog(PluginCatalog::default_directories());
+    lua::LuaHost host(catalog, o.set);
+    World *world = host.run_scene(o.scene, &error);
+    if (!world) {
+        std::cerr << "tether run: " << error << "\n";
+        return 1;
+    }
+    const auto start = std::chrono::steady_clock::now();
+    for (long long i = 0; i < o.steps; ++i) world->step();
+    const std::chrono::duration<double, std::milli> elapsed = std::chrono::steady_clock::now() - start;
+    const double ms_per_step = o.steps ? elapsed.count() / double(o.steps) : 0;
+
+    const Stats s = world->stats();
+    if (o.json) print_json(o, s, catalog.loaded(), ms_per_step);
+    else print_summary(o, s, catalog.loaded(), ms_per_step);
+    return s.has_nan ? 1 : 0;
+}
+
+}  // namespace tether::cli

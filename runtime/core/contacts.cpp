@@ -1,0 +1,64 @@
+#include "core/contacts.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tether {
+
+void Contacts::emit(void *self, const tether_contact *c) {
+    if (c->count == 0 || c->count > TETHER_CONTACT_MAX) return;
+    static_cast<Contacts *>(self)->list_.push_back(*c);
+}
+
+static float contact_value(const tether_contact &c, const tether_particles &p) {
+    float s = -c.target;
+    for (uint32_t k = 0; k < c.count; ++k) {
+        const uint32_t i = c.particle[k];
+        s += c.weight[k] * (c.normal[0] * p.x[i] + c.normal[1] * p.y[i] + c.normal[2] * p.z[i]);
+    }
+    return s;
+}
+
+void Contacts::project(tether_particles &p) const {
+    for (const tether_contact &c : list_) {
+        const float violation = contact_value(c, p);
+        if (violation >= 0) continue;
+        float denom = 0;
+        for (uint32_t k = 0; k < c.count; ++k) denom += p.inv_mass[c.particle[k]] * c.weight[k] * c.weight[k];
+        if (!(denom > 0)) continue;
+        const float lambda = -violation / denom;
+
+        // Tangential motion of the contact point since the step began.
+        float d[3] = {0, 0, 0};
+        for (uint32_t k = 0; k < c.count; ++k) {
+            const uint32_t i = c.particle[k];
+            d[0] += c.weight[k] * (p.x[i] - p.px[i]);
+            d[1] += c.weight[k] * (p.y[i] - p.py[i]);
+            d[2] += c.weight[k] * (p.z[i] - p.pz[i]);
+        }
+        const float dn = d[0] * c.normal[0] + d[1] * c.normal[1] + d[2] * c.normal[2];
+        float t[3] = {d[0] - dn * c.normal[0], d[1] - dn * c.normal[1], d[2] - dn * c.normal[2]};
+        const float tlen = std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
+        const float depth = -violation;
+        float keep = 1;  // fraction of the tangential motion that survives
+        if (tlen > 0 && (c.friction_static > 0 || c.friction_kinetic > 0))
+            keep = tlen < c.friction_static * depth ? 0 : std::max(0.f, 1 - c.friction_kinetic * depth / tlen);
+        const float fl = (1 - keep) / denom;
+
+        for (uint32_t k = 0; k < c.count; ++k) {
+            const uint32_t i = c.particle[k];
+            const float s = p.inv_mass[i] * c.weight[k];
+            p.x[i] += s * (lambda * c.normal[0] - fl * t[0]);
+            p.y[i] += s * (lambda * c.normal[1] - fl * t[1]);
+            p.z[i] += s * (lambda * c.normal[2] - fl * t[2]);
+        }
+    }
+}
+
+double Contacts::max_penetration(const tether_particles &p) const {
+    double deepest = 0;
+    for (const tether_contact &c : list_) deepest = std::max(deepest, -double(contact_value(c, p)));
+    return deepest;
+}
+
+}  // namespace tether

@@ -1,0 +1,142 @@
+#include "core/world.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tether {
+
+World::World(const tether_integrator_kind *integrator, std::vector<std::byte> integrator_settings,
+             const WorldSettings &settings)
+    : settings_(settings), integrator_(integrator), integrator_settings_(std::move(integrator_settings)) {
+    group_passes_.push_back(settings.iterations);
+}
+
+uint32_t World::add_particle(const float pos[3], float inverse_mass) {
+    return particles_.add(pos[0], pos[1], pos[2], inverse_mass);
+}
+
+uint32_t World::add_group(uint32_t iterations) {
+    group_passes_.push_back(iterations);
+    groups_changed_ = true;
+    return group_count() - 1;
+}
+
+void World::set_iterations(uint32_t iterations) {
+    settings_.iterations = iterations;
+    group_passes_[0] = iterations;
+    groups_changed_ = true;
+}
+
+ConstraintBatch &World::batch_for(const tether_constraint_kind *kind) {
+    for (ConstraintBatch &b : constraints_)
+        if (b.kind() == kind) return b;
+    return constraints_.emplace_back(kind);
+}
+
+uint32_t World::add_constraint(const tether_constraint_kind *kind, const void *record,
+                               const std::vector<uint32_t> &particles, uint32_t group) {
+    const bool inert = std::all_of(particles.begin(), particles.end(),
+                                   [&](uint32_t i) { return particles_.inv_mass[i] == 0; });
+    return batch_for(kind).add(record, group, inert);
+}
+
+void World::add_collider(const tether_collider_kind *kind, const void *record) {
+    auto it = std::find_if(colliders_.begin(), colliders_.end(),
+                           [&](const ColliderBatch &b) { return b.kind == kind; });
+    if (it == colliders_.end()) it = colliders_.insert(colliders_.end(), ColliderBatch{kind, {}, 0});
+    const auto *bytes = static_cast<const std::byte *>(record);
+    it->items.insert(it->items.end(), bytes, bytes + kind->item_size);
+    ++it->count;
+    any_detect_ |= kind->detect != nullptr;
+    any_collider_project_ |= kind->project != nullptr;
+}
+
+void World::prepare() {
+    for (ConstraintBatch &b : constraints_) b.prepare(group_passes_, groups_changed_);
+    groups_changed_ = false;
+    passes_ = 0;
+    for (const ConstraintBatch &b : constraints_)
+        for (uint32_t pass = passes_; b.active_in_pass(pass) > 0; ++pass) passes_ = pass + 1;
+    // Contacts and colliders are relaxed with the world's own pass count even
+    // when no constraint needs that many.
+    if (any_detect_ || any_collider_project_) passes_ = std::max(passes_, settings_.iterations);
+}
+
+const tether_host World::host_calls_ = {&World::host_detect, &World::host_relax};
+
+void World::step() {
+    prepare();
+    view_ = particles_.view();
+    tether_step s{};
+    s.dt = settings_.dt;
+    std::copy(std::begin(settings_.gravity), std::end(settings_.gravity), s.gravity);
+    s.passes = passes_;
+    s.step = steps_;
+    integrator_->step(&host_calls_, this, &view_, integrator_settings_.data(), &s);
+    ++steps_;
+}
+
+void World::host_detect(tether_world *w, const tether_step *s) { static_cast<World *>(w)->detect(*s); }
+void World::host_relax(tether_world *w, const tether_step *s) { static_cast<World *>(w)->relax(*s); }
+
+void World::detect(const tether_step &s) {
+    if (!any_detect_) return;
+    contacts_.clear();
+    const tether_contacts sink = contacts_.sink();
+    for (const ColliderBatch &c : colliders_)
+        if (c.kind->detect) c.kind->detect(&view_, c.items.data(), c.count, &s, &sink);
+}
+
+void World::relax(const tether_step &step) {
+    tether_step s = step;
+    for (uint32_t pass = 0; pass < s.passes; ++pass) {
+        s.pass = pass;
+        for (ConstraintBatch &b : constraints_)
+            if (const uint32_t n = b.active_in_pass(pass)) b.kind()->project(&view_, b.items(), n, &s);
+        if (!contacts_.empty()) contacts_.project(view_);
+        if (any_collider_project_)
+            for (const ColliderBatch &c : colliders_)
+                if (c.kind->project) c.kind->project(&view_, c.items.data(), c.count, &s);
+    }
+}
+
+Stats World::stats() {
+    prepare();
+    view_ = particles_.view();
+    Stats st;
+    st.steps = steps_;
+    st.particles = particles_.size();
+    double sum_sq = 0, max = 0;
+    uint64_t measured = 0;
+    for (ConstraintBatch &b : constraints_) {
+        st.constraints[b.kind()->name] += b.size();
+        st.inert_constraints += b.inert();
+        if (b.kind()->residual && b.active() > 0) {
+            b.kind()->residual(&view_, b.items(), b.active(), &sum_sq, &max);
+            measured += b.active();
+        }
+    }
+    for (const ColliderBatch &c : colliders_) st.colliders[c.kind->name] += c.count;
+    st.max_stretch = max;
+    st.rms_stretch = measured ? std::sqrt(sum_sq / double(measured)) : 0;
+
+    const Particles &p = particles_;
+    const double dt = settings_.dt;
+    const float *g = settings_.gravity;
+    for (uint32_t i = 0; i < p.size(); ++i) {
+        const float w = p.inv_mass[i];
+        const bool finite = std::isfinite(p.x[i]) && std::isfinite(p.y[i]) && std::isfinite(p.z[i]);
+        st.has_nan |= !finite;
+        if (w == 0 || !finite) continue;
+        const double m = 1.0 / w;
+        const double vx = (p.x[i] - p.px[i]) / dt, vy = (p.y[i] - p.py[i]) / dt, vz = (p.z[i] - p.pz[i]) / dt;
+        st.kinetic_energy += 0.5 * m * (vx * vx + vy * vy + vz * vz);
+        st.potential_energy -= m * (g[0] * p.x[i] + g[1] * p.y[i] + g[2] * p.z[i]);
+    }
+    st.has_nan |= !std::isfinite(st.max_stretch) || !std::isfinite(st.rms_stretch);
+    st.contacts = contacts_.size();
+    st.max_penetration = contacts_.max_penetration(view_);
+    return st;
+}
+
+}  // namespace tether

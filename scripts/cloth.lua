@@ -1,0 +1,31 @@
+-- The reference cloth: N×N particles spaced 1/(N−1) m hanging in the x–y
+-- plane, particle (i, j) at (i·h, −j·h, 0); sticks to the right and lower
+-- neighbours and one diagonal per quad ((i, j)–(i+1, j+1)); the top corners
+-- (0,0,0) and (1,0,0) immovable; square-root approximation on.
+-- Other checks compare against exactly this scene: keep it as written.
+--   tether run scripts/cloth.lua --set n=128 --set iterations=8
+local n = tether.args.n or 32
+local iterations = tether.args.iterations or 8
+local h = 1 / (n - 1)
+
+local w = tether.world { gravity = { 0, -9.81, 0 }, dt = 1 / 60, iterations = iterations }
+
+local p = {}
+for j = 0, n - 1 do
+  for i = 0, n - 1 do
+    local corner = j == 0 and (i == 0 or i == n - 1)
+    p[j * n + i] = w:particle { pos = { i * h, -j * h, 0 }, mass = corner and 0 or 1 }
+  end
+end
+
+local approx = { approx = true }
+for j = 0, n - 1 do
+  for i = 0, n - 1 do
+    local a = p[j * n + i]
+    if i < n - 1 then w:stick(a, p[j * n + i + 1], approx) end
+    if j < n - 1 then w:stick(a, p[(j + 1) * n + i], approx) end
+    if i < n - 1 and j < n - 1 then w:stick(a, p[(j + 1) * n + i + 1], approx) end
+  end
+end
+
+return w
