@@ -37,6 +37,7 @@ target_include_directories(tether_plugin_api INTERFACE
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 
 include(cmake/TetherPlugin.cmake)
+include(cmake/TetherSceneTests.cmake)
 
 add_subdirectory(runtime)
 add_subdirectory(plugins)

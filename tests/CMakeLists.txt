@@ -3,3 +3,5 @@ find_package(benchmark REQUIRED)
 include(GoogleTest)
 
 add_subdirectory(plugins)
+
+tether_add_scene_tests(${CMAKE_CURRENT_SOURCE_DIR}/scenes)
