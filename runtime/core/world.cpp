@@ -11,6 +11,11 @@ World::World(const tether_integrator_kind *integrator, std::vector<std::byte> in
     group_passes_.push_back(settings.iterations);
 }
 
+World::~World() {
+    for (ColliderBatch &c : colliders_)
+        if (c.state && c.kind->release) c.kind->release(c.state);
+}
+
 uint32_t World::add_particle(const float pos[3], float inverse_mass) {
     return particles_.add(pos[0], pos[1], pos[2], inverse_mass);
 }
@@ -47,6 +52,7 @@ void World::add_collider(const tether_collider_kind *kind, const void *record) {
     const auto *bytes = static_cast<const std::byte *>(record);
     it->items.insert(it->items.end(), bytes, bytes + kind->item_size);
     ++it->count;
+    it->dirty = true;
     any_detect_ |= kind->detect != nullptr;
     any_collider_project_ |= kind->project != nullptr;
 }
@@ -54,6 +60,13 @@ void World::add_collider(const tether_collider_kind *kind, const void *record) {
 void World::prepare() {
     for (ConstraintBatch &b : constraints_) b.prepare(group_passes_, groups_changed_);
     groups_changed_ = false;
+    for (ColliderBatch &c : colliders_) {
+        if (!c.dirty || !c.kind->prepare) continue;
+        if (c.state && c.kind->release) c.kind->release(c.state);
+        const tether_particles view = particles_.view();
+        c.state = c.kind->prepare(&view, c.items.data(), c.count);
+        c.dirty = false;
+    }
     passes_ = 0;
     for (const ConstraintBatch &b : constraints_)
         for (uint32_t pass = passes_; b.active_in_pass(pass) > 0; ++pass) passes_ = pass + 1;
@@ -84,7 +97,7 @@ void World::detect(const tether_step &s) {
     contacts_.clear();
     const tether_contacts sink = contacts_.sink();
     for (const ColliderBatch &c : colliders_)
-        if (c.kind->detect) c.kind->detect(&view_, c.items.data(), c.count, &s, &sink);
+        if (c.kind->detect) c.kind->detect(&view_, c.items.data(), c.count, c.state, &s, &sink);
 }
 
 void World::relax(const tether_step &step) {
@@ -96,7 +109,7 @@ void World::relax(const tether_step &step) {
         if (!contacts_.empty()) contacts_.project(view_);
         if (any_collider_project_)
             for (const ColliderBatch &c : colliders_)
-                if (c.kind->project) c.kind->project(&view_, c.items.data(), c.count, &s);
+                if (c.kind->project) c.kind->project(&view_, c.items.data(), c.count, c.state, &s);
     }
 }
 

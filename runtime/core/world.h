@@ -21,6 +21,8 @@ struct ColliderBatch {
     const tether_collider_kind *kind;
     std::vector<std::byte> items;
     uint32_t count = 0;
+    void *state = nullptr;  // from kind->prepare, rebuilt when items change
+    bool dirty = true;
 };
 
 struct WorldSettings {
@@ -46,6 +48,9 @@ class World : public tether_world {
 public:
     World(const tether_integrator_kind *integrator, std::vector<std::byte> integrator_settings,
           const WorldSettings &settings);
+    ~World();
+    World(const World &) = delete;
+    World &operator=(const World &) = delete;
 
     Particles &particles() { return particles_; }
     const WorldSettings &settings() const { return settings_; }

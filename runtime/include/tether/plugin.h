@@ -131,10 +131,17 @@ typedef struct tether_collider_kind {
     uint32_t param_count;
     tether_init_fn init;       /* optional */
     /* Optional: once per (sub)step, before relaxation; report contacts. */
-    void (*detect)(const tether_particles *p, const void *items, uint32_t count,
+    void (*detect)(const tether_particles *p, const void *items, uint32_t count, void *state,
                    const tether_step *s, const tether_contacts *out);
     /* Optional: in every relaxation pass, push particles out directly. */
-    void (*project)(tether_particles *p, const void *items, uint32_t count, const tether_step *s);
+    void (*project)(tether_particles *p, const void *items, uint32_t count, void *state,
+                    const tether_step *s);
+    /* Optional: derived data built from the items (a bounding-volume tree,
+     * grouped bodies), rebuilt by the host whenever items are added; passed
+     * to detect() and project() as state, freed by release(). It must be a
+     * pure function of the items, so the host may rebuild it at any time. */
+    void *(*prepare)(const tether_particles *p, const void *items, uint32_t count);
+    void (*release)(void *state);
 } tether_collider_kind;
 
 typedef struct tether_world tether_world;
