@@ -67,6 +67,9 @@ void print_json(const RunOptions &o, const Stats &s, const std::vector<std::stri
     j.key("ms_per_step").value(ms_per_step).key("max_stretch").value(s.max_stretch);
     j.key("rms_stretch").value(s.rms_stretch).key("kinetic_energy").value(s.kinetic_energy);
     j.key("potential_energy").value(s.potential_energy).key("has_nan").value(s.has_nan);
+    j.key("counters").begin();
+    for (const auto &[name, n] : s.counters) j.key(name).value((unsigned long long)n);
+    j.end();
     j.key("contacts").value(s.contacts).key("max_penetration").value(s.max_penetration);
     j.end();
     std::cout << j.str() << "\n";

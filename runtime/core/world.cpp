@@ -45,16 +45,31 @@ uint32_t World::add_constraint(const tether_constraint_kind *kind, const void *r
     return batch_for(kind).add(record, group, inert);
 }
 
-void World::add_collider(const tether_collider_kind *kind, const void *record) {
-    auto it = std::find_if(colliders_.begin(), colliders_.end(),
-                           [&](const ColliderBatch &b) { return b.kind == kind; });
-    if (it == colliders_.end()) it = colliders_.insert(colliders_.end(), ColliderBatch{kind, {}, 0});
+static ColliderBatch *find_batch(std::vector<ColliderBatch> &batches, const tether_collider_kind *kind) {
+    auto it = std::find_if(batches.begin(), batches.end(), [&](const ColliderBatch &b) { return b.kind == kind; });
+    return it == batches.end() ? nullptr : &*it;
+}
+
+void *World::constraint_record(const tether_constraint_kind *kind, uint32_t id) {
+    return batch_for(kind).item(id);
+}
+
+void *World::collider_record(const tether_collider_kind *kind, uint32_t id) {
+    return find_batch(colliders_, kind)->items.data() + size_t(id) * kind->item_size;
+}
+
+void World::collider_changed(const tether_collider_kind *kind) { find_batch(colliders_, kind)->dirty = true; }
+
+uint32_t World::add_collider(const tether_collider_kind *kind, const void *record) {
+    ColliderBatch *it = find_batch(colliders_, kind);
+    if (!it) it = &colliders_.emplace_back(ColliderBatch{kind, {}, 0});
     const auto *bytes = static_cast<const std::byte *>(record);
     it->items.insert(it->items.end(), bytes, bytes + kind->item_size);
     ++it->count;
     it->dirty = true;
     any_detect_ |= kind->detect != nullptr;
     any_collider_project_ |= kind->project != nullptr;
+    return it->count - 1;
 }
 
 void World::prepare() {
@@ -124,6 +139,14 @@ Stats World::stats() {
     for (ConstraintBatch &b : constraints_) {
         st.constraints[b.kind()->name] += b.size();
         st.inert_constraints += b.inert();
+        const tether_constraint_kind *k = b.kind();
+        if (k->counters && b.size() > 0) {
+            std::vector<uint64_t> totals;
+            for (const char *const *name = k->counter_names; *name; ++name) totals.push_back(0);
+            k->counters(b.items(), b.size(), totals.data());
+            for (size_t c = 0; c < totals.size(); ++c)
+                st.counters[std::string(k->name) + "." + k->counter_names[c]] += totals[c];
+        }
         if (b.kind()->residual && b.active() > 0) {
             b.kind()->residual(&view_, b.items(), b.active(), &sum_sq, &max);
             measured += b.active();

@@ -36,6 +36,7 @@ struct Stats {
     uint32_t particles = 0;
     std::map<std::string, uint32_t> constraints;  // count per kind
     std::map<std::string, uint32_t> colliders;
+    std::map<std::string, uint64_t> counters;  // "kind.counter" → total
     uint32_t inert_constraints = 0;
     double max_stretch = 0, rms_stretch = 0;
     double kinetic_energy = 0, potential_energy = 0;
@@ -65,7 +66,13 @@ public:
     // Adds a filled item record; the kind must outlive the world.
     uint32_t add_constraint(const tether_constraint_kind *kind, const void *record,
                             const std::vector<uint32_t> &particles, uint32_t group);
-    void add_collider(const tether_collider_kind *kind, const void *record);
+    // Returns the collider item's id within its kind.
+    uint32_t add_collider(const tether_collider_kind *kind, const void *record);
+
+    // The record of an existing item, to change parameters; call changed() after.
+    void *constraint_record(const tether_constraint_kind *kind, uint32_t id);
+    void *collider_record(const tether_collider_kind *kind, uint32_t id);
+    void collider_changed(const tether_collider_kind *kind);
 
     void step();
     uint64_t steps() const { return steps_; }

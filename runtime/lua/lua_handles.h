@@ -34,7 +34,7 @@ struct GroupHandle {
 
 struct ItemHandle {
     uint32_t world;
-    const char *kind;
+    const Kind *kind;  // a constraint or collider kind
     uint32_t id;
 };
 

@@ -85,7 +85,8 @@ void read_vec3(lua_State *L, const char *what, const tether_param &p, int value,
 
 void read_schema(lua_State *L, int table, const SchemaRead &read) {
     table = lua_absindex(L, table);
-    for (const SchemaTarget &t : read.targets) write_defaults(t.params, t.count, t.record);
+    if (!read.update)
+        for (const SchemaTarget &t : read.targets) write_defaults(t.params, t.count, t.record);
     std::vector<const tether_param *> given;
 
     if (!lua_isnoneornil(L, table)) {
@@ -137,6 +138,7 @@ void read_schema(lua_State *L, int table, const SchemaRead &read) {
                 break;
             }
             case TETHER_PARTICLE: {
+                if (read.update) bad_value(L, read.what, key, value, "an item's particles cannot change; add a new item");
                 const std::string what = std::string(read.what) + ": parameter '" + key + "'";
                 const uint32_t i = check_particle(L, value, *read.world, what.c_str());
                 std::memcpy(at, &i, 4);
@@ -153,7 +155,7 @@ void read_schema(lua_State *L, int table, const SchemaRead &read) {
             const tether_param &p = t.params[i];
             const bool required = p.type == TETHER_PARTICLE || (p.flags & TETHER_REQUIRED);
             const bool was_given = std::find(given.begin(), given.end(), &p) != given.end();
-            if (required && !was_given) luaL_error(L, "%s: missing parameter '%s' (%s)", read.what, p.name, p.doc);
+            if (required && !was_given && !read.update) luaL_error(L, "%s: missing parameter '%s' (%s)", read.what, p.name, p.doc);
             if (p.type == TETHER_PARTICLE && read.particles) {
                 uint32_t idx;
                 std::memcpy(&idx, t.record + p.offset, 4);

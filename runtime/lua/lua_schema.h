@@ -25,6 +25,7 @@ struct SchemaRead {
     std::initializer_list<const char *> host_keys = {};  // keys the caller reads itself
     const LuaWorld *world = nullptr;          // for TETHER_PARTICLE values
     std::vector<uint32_t> *particles = nullptr;  // particle indices read, if wanted
+    bool update = false;  // change an existing record: no defaults, nothing required
 };
 
 // Writes defaults, then the table's values; raises a Lua error on bad input.

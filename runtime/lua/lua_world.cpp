@@ -93,29 +93,28 @@ int add_kind(lua_State *L, LuaWorld &w, const std::string &name, int table) {
     const tether_particles view = w.world->particles().view();
     run_init(L, what.c_str(), kind->init(), view, record.data());
 
+    uint32_t id;
     if (!constraint) {
-        w.world->add_collider(kind->collider(), record.data());
-        lua_pushnil(L);
-        return 1;
-    }
-    uint32_t group = 0;
-    if (lua_istable(L, table) && lua_getfield(L, table, "group") != LUA_TNIL) {
-        auto *g = static_cast<GroupHandle *>(luaL_testudata(L, -1, group_type));
-        if (!g) {
-            const std::string v = describe_value(L, -1);
-            luaL_error(L, "%s: parameter 'group' = %s: expected a group from w:group{...}", what.c_str(), v.c_str());
+        id = w.world->add_collider(kind->collider(), record.data());
+    } else {
+        uint32_t group = 0;
+        if (lua_istable(L, table) && lua_getfield(L, table, "group") != LUA_TNIL) {
+            auto *g = static_cast<GroupHandle *>(luaL_testudata(L, -1, group_type));
+            if (!g) {
+                const std::string v = describe_value(L, -1);
+                luaL_error(L, "%s: parameter 'group' = %s: expected a group from w:group{...}", what.c_str(), v.c_str());
+            }
+            if (g->world != w.serial || g->index >= w.world->group_count())
+                luaL_error(L, "%s: parameter 'group': the group belongs to another world", what.c_str());
+            group = g->index;
         }
-        if (g->world != w.serial || g->index >= w.world->group_count())
-            luaL_error(L, "%s: parameter 'group': the group belongs to another world", what.c_str());
-        group = g->index;
+        id = w.world->add_constraint(kind->constraint(), record.data(), particles, group);
     }
-    const uint32_t id = w.world->add_constraint(kind->constraint(), record.data(), particles, group);
     auto *h = static_cast<ItemHandle *>(lua_newuserdatauv(L, sizeof(ItemHandle), 0));
-    *h = {w.serial, kind->name(), id};
+    *h = {w.serial, kind, id};
     luaL_setmetatable(L, item_type);
     return 1;
 }
-
 int w_add(lua_State *L) {
     LuaWorld &w = check_world(L, 1);
     const std::string name = luaL_checkstring(L, 2);
@@ -141,6 +140,27 @@ int w_stick(lua_State *L) {
     lua_pushvalue(L, 3);
     lua_setfield(L, 5, "b");
     return add_kind(L, w, "stick", 5);
+}
+
+// w:set(item, {key = value, ...}): changes parameters of an existing item
+// (a pin's target, a world piece's place); the kind's init() runs again.
+int w_set(lua_State *L) {
+    LuaWorld &w = check_world(L, 1);
+    auto *h = static_cast<ItemHandle *>(luaL_checkudata(L, 2, item_type));
+    if (h->world != w.serial) luaL_error(L, "w:set: the item belongs to another world");
+    luaL_checktype(L, 3, LUA_TTABLE);
+    const Kind *kind = h->kind;
+    const std::string what = std::string("w:set('") + kind->name() + "')";
+    auto *record = static_cast<std::byte *>(kind->constraint() ? w.world->constraint_record(kind->constraint(), h->id)
+                                                               : w.world->collider_record(kind->collider(), h->id));
+    std::vector<std::byte> changed(record, record + kind->record_size());
+    SchemaRead read{what.c_str(), {{kind->params(), kind->param_count(), changed.data()}}, {}, &w};
+    read.update = true;
+    read_schema(L, 3, read);
+    run_init(L, what.c_str(), kind->init(), w.world->particles().view(), changed.data());
+    std::copy(changed.begin(), changed.end(), record);
+    if (kind->collider()) w.world->collider_changed(kind->collider());
+    return 0;
 }
 
 int w_step(lua_State *L) {
@@ -262,6 +282,12 @@ int w_stats(lua_State *L) {
     set_number(L, "time", double(s.steps) * w.world->settings().dt);
     lua_pushboolean(L, s.has_nan);
     lua_setfield(L, -2, "has_nan");
+    lua_createtable(L, 0, int(s.counters.size()));
+    for (const auto &[name, n] : s.counters) {
+        lua_pushinteger(L, lua_Integer(n));
+        lua_setfield(L, -2, name.c_str());
+    }
+    lua_setfield(L, -2, "counters");
     lua_pushinteger(L, lua_Integer(s.contacts));
     lua_setfield(L, -2, "contacts");
     set_number(L, "max_penetration", s.max_penetration);
@@ -289,7 +315,7 @@ int particle_index(lua_State *L) {
 
 int item_tostring(lua_State *L) {
     auto *h = static_cast<ItemHandle *>(luaL_checkudata(L, 1, item_type));
-    lua_pushfstring(L, "tether.item %s#%d (world %d)", h->kind, int(h->id + 1), int(h->world));
+    lua_pushfstring(L, "tether.item %s#%d (world %d)", h->kind->name(), int(h->id + 1), int(h->world));
     return 1;
 }
 
@@ -300,7 +326,7 @@ int group_tostring(lua_State *L) {
 }
 
 constexpr luaL_Reg world_methods[] = {
-    {"particle", w_particle}, {"group", w_group},   {"add", w_add},       {"stick", w_stick},
+    {"particle", w_particle}, {"group", w_group},   {"add", w_add},       {"stick", w_stick}, {"set", w_set},
     {"step", w_step},         {"pos", w_pos},       {"set_pos", w_set_pos}, {"vel", w_vel},
     {"set_vel", w_set_vel},   {"mass", w_mass},     {"count", w_count},   {"particle_at", w_particle_at},
     {"stats", w_stats},       {nullptr, nullptr}};

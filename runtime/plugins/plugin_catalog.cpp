@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -120,6 +121,15 @@ struct Registration {
     }
 };
 
+template <class KindStruct>
+const KindStruct *keep_copy(PluginFile &plugin, const KindStruct *k) {
+    auto copy = std::make_shared<KindStruct>();
+    std::memcpy(copy.get(), k, std::min<size_t>(k->size, sizeof(KindStruct)));
+    copy->size = sizeof(KindStruct);
+    plugin.descriptors.push_back(copy);
+    return copy.get();
+}
+
 size_t param_bytes(tether_param_type t) { return t == TETHER_VEC3 ? 3 * sizeof(float) : 4; }
 
 bool valid_name(const char *name) {
@@ -162,20 +172,22 @@ int add_constraint(void *host, const tether_constraint_kind *k) {
     check_kind(r, "constraint", k->size, offsetof(tether_constraint_kind, residual), k->name, k->item_size,
                k->params, k->param_count, true);
     if (r.error.empty() && !k->project) r.refuse(std::string("constraint kind '") + k->name + "' has no project()");
+    if (r.error.empty() && k->size >= sizeof(tether_constraint_kind) && k->counter_names && !k->counters)
+        r.refuse(std::string("constraint kind '") + k->name + "' names counters but has no counters()");
     if (!r.error.empty()) return 1;
-    r.plugin->kinds.push_back({KindCategory::constraint, k, r.plugin->name});
+    r.plugin->kinds.push_back({KindCategory::constraint, keep_copy(*r.plugin, k), r.plugin->name});
     return 0;
 }
 
 int add_collider(void *host, const tether_collider_kind *k) {
     auto &r = *static_cast<Registration *>(host);
     if (!k) return r.refuse("collider kind is null"), 1;
-    check_kind(r, "collider", k->size, sizeof(tether_collider_kind), k->name, k->item_size, k->params,
+    check_kind(r, "collider", k->size, offsetof(tether_collider_kind, prepare), k->name, k->item_size, k->params,
                k->param_count, false);
     if (r.error.empty() && !k->detect && !k->project)
         r.refuse(std::string("collider kind '") + k->name + "' has neither detect() nor project()");
     if (!r.error.empty()) return 1;
-    r.plugin->kinds.push_back({KindCategory::collider, k, r.plugin->name});
+    r.plugin->kinds.push_back({KindCategory::collider, keep_copy(*r.plugin, k), r.plugin->name});
     return 0;
 }
 
@@ -186,7 +198,7 @@ int add_integrator(void *host, const tether_integrator_kind *k) {
                k->param_count, false);
     if (r.error.empty() && !k->step) r.refuse(std::string("integrator kind '") + k->name + "' has no step()");
     if (!r.error.empty()) return 1;
-    r.plugin->kinds.push_back({KindCategory::integrator, k, r.plugin->name});
+    r.plugin->kinds.push_back({KindCategory::integrator, keep_copy(*r.plugin, k), r.plugin->name});
     return 0;
 }
 

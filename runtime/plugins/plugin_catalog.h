@@ -40,6 +40,9 @@ struct Kind {
 };
 
 struct PluginFile {
+    // Copies of the plugin's kind structs, zero-extended to this header's size,
+    // so fields a plugin's older header lacks read as null.
+    std::vector<std::shared_ptr<void>> descriptors;
     std::string name;
     std::filesystem::path library;
     std::vector<std::string> manifest_kinds;

@@ -120,6 +120,11 @@ typedef struct tether_constraint_kind {
      * accumulated: *sum_sq += Σ e², *max = max(*max, e). */
     void (*residual)(const tether_particles *p, const void *items, uint32_t count,
                      double *sum_sq, double *max);
+    /* Optional: events a kind counts in its items (say, fallbacks taken),
+     * reported by `tether run --json` as "kind.name". counter_names ends with
+     * NULL; counters() adds the items' counts to totals[0 ..]. */
+    const char *const *counter_names;
+    void (*counters)(const void *items, uint32_t count, uint64_t *totals);
 } tether_constraint_kind;
 
 typedef struct tether_collider_kind {
