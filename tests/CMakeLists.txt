@@ -3,5 +3,6 @@ find_package(benchmark REQUIRED)
 include(GoogleTest)
 
 add_subdirectory(plugins)
+add_subdirectory(runtime)
 
 tether_add_scene_tests(${CMAKE_CURRENT_SOURCE_DIR}/scenes)
