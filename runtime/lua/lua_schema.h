@@ -22,7 +22,7 @@ struct SchemaTarget {
 struct SchemaRead {
     const char *what;                         // e.g. "w:add('stick')", prefixed to errors
     std::vector<SchemaTarget> targets;        // schemas whose keys the table may use
-    std::initializer_list<const char *> host_keys = {};  // keys the caller reads itself
+    std::vector<const char *> host_keys;      // keys the caller reads itself
     const LuaWorld *world = nullptr;          // for TETHER_PARTICLE values
     std::vector<uint32_t> *particles = nullptr;  // particle indices read, if wanted
     bool update = false;  // change an existing record: no defaults, nothing required
