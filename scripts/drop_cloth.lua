@@ -1,0 +1,33 @@
+-- The reference cloth of scripts/cloth.lua laid flat: N×N particles spaced
+-- 1/(N−1) m in the x–z plane at y = 0, particle (i, j) at (i·h, 0, j·h);
+-- sticks to the right and lower neighbours and one diagonal per quad
+-- ((i, j)–(i+1, j+1)); the corners (0,0,0) and (1,0,0) immovable;
+-- square-root approximation on. It falls and swings down from its held edge.
+-- Written out like scripts/cloth.lua rather than through the library, since
+-- other checks compare against exactly this scene: keep it as written.
+--   tether run scripts/drop_cloth.lua --set n=64 --set iterations=8
+local n = tether.args.n or 32
+local iterations = tether.args.iterations or 8
+local h = 1 / (n - 1)
+
+local w = tether.world { gravity = { 0, -9.81, 0 }, dt = 1 / 60, iterations = iterations }
+
+local p = {}
+for j = 0, n - 1 do
+  for i = 0, n - 1 do
+    local corner = j == 0 and (i == 0 or i == n - 1)
+    p[j * n + i] = w:particle { pos = { i * h, 0, j * h }, mass = corner and 0 or 1 }
+  end
+end
+
+local approx = { approx = true }
+for j = 0, n - 1 do
+  for i = 0, n - 1 do
+    local a = p[j * n + i]
+    if i < n - 1 then w:stick(a, p[j * n + i + 1], approx) end
+    if j < n - 1 then w:stick(a, p[(j + 1) * n + i], approx) end
+    if i < n - 1 and j < n - 1 then w:stick(a, p[(j + 1) * n + i + 1], approx) end
+  end
+end
+
+return w
