@@ -95,7 +95,8 @@ typedef struct tether_contact {
     float weight[TETHER_CONTACT_MAX];
     float normal[3];           /* unit; the direction C grows */
     float target;
-    float friction;            /* Coulomb coefficient, 0 = frictionless */
+    float friction_static;     /* Coulomb coefficients for positional friction; */
+    float friction_kinetic;    /* 0 and 0 = frictionless */
 } tether_contact;
 
 typedef struct tether_contacts {
