@@ -1,0 +1,1 @@
+tether_add_plugin(stick KINDS stick SOURCES stick.cpp)
