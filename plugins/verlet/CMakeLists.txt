@@ -1,0 +1,1 @@
+tether_add_plugin(verlet KINDS verlet SOURCES verlet.cpp)
