@@ -1,0 +1,1 @@
+tether_add_plugin(pin KINDS pin SOURCES pin.cpp)
