@@ -1,0 +1,68 @@
+// box_world: the seed's cube world — every movable particle is kept inside an
+// axis-aligned box by clamping its position, in every relaxation pass.
+#include <tether/plugin.h>
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdio>
+#include <iterator>
+
+namespace {
+
+struct Box {
+    float min[3], max[3];
+};
+
+int init(const tether_particles *, void *item, char *err, size_t err_size) noexcept {
+    const Box &box = *static_cast<const Box *>(item);
+    for (int k = 0; k < 3; ++k) {
+        if (box.min[k] > box.max[k]) {
+            std::snprintf(err, err_size, "box_world: min.%c = %g is greater than max.%c = %g",
+                          "xyz"[k], double(box.min[k]), "xyz"[k], double(box.max[k]));
+            return 1;
+        }
+    }
+    return 0;
+}
+
+// Clamping is the projection onto a convex box: a particle inside is left
+// bitwise unchanged. Branch-free per particle so the sweep vectorises.
+void clamp_axis(float *__restrict x, const float *__restrict inv_mass, uint32_t n, float lo,
+                float hi) noexcept {
+    for (uint32_t i = 0; i < n; ++i) {
+        const float c = std::min(std::max(x[i], lo), hi);
+        x[i] = inv_mass[i] > 0.0f ? c : x[i];
+    }
+}
+
+void project(tether_particles *p, const void *items, uint32_t count, const tether_step *) noexcept {
+    const Box *boxes = static_cast<const Box *>(items);
+    for (uint32_t b = 0; b < count; ++b) {
+        clamp_axis(p->x, p->inv_mass, p->count, boxes[b].min[0], boxes[b].max[0]);
+        clamp_axis(p->y, p->inv_mass, p->count, boxes[b].min[1], boxes[b].max[1]);
+        clamp_axis(p->z, p->inv_mass, p->count, boxes[b].min[2], boxes[b].max[2]);
+    }
+}
+
+constexpr tether_param kParams[] = {
+    {"min", TETHER_VEC3, offsetof(Box, min), 0, -10, -1e30, 1e30, "lower corner; default (-10, -10, -10)"},
+    {"max", TETHER_VEC3, offsetof(Box, max), 0, 10, -1e30, 1e30, "upper corner; default (10, 10, 10)"},
+};
+
+constexpr tether_collider_kind kBoxWorld = {
+    .size = sizeof(tether_collider_kind),
+    .name = "box_world",
+    .doc = "keeps every movable particle inside an axis-aligned box",
+    .item_size = sizeof(Box),
+    .params = kParams,
+    .param_count = std::size(kParams),
+    .init = init,
+    .detect = nullptr,
+    .project = project,
+};
+
+int register_box_world(const tether_registry *r) { return r->collider(r->host, &kBoxWorld); }
+
+}  // namespace
+
+TETHER_PLUGIN(register_box_world)

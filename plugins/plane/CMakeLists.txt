@@ -1,0 +1,1 @@
+tether_add_plugin(plane KINDS plane SOURCES plane.cpp)
