@@ -1,0 +1,98 @@
+// What the box_world collider promises: every movable particle ends inside
+// the box, moved to the nearest point of it; particles already inside and
+// immovable particles are left exactly as they are.
+#include "plugin_fixture.h"
+
+#include <gtest/gtest.h>
+
+namespace {
+
+using tether_test::Items;
+using tether_test::Particles;
+using tether_test::Plugin;
+using Vec3 = std::array<float, 3>;
+
+const Plugin &plugin() {
+    static const Plugin p(BOX_WORLD_PLUGIN_PATH);
+    return p;
+}
+const tether_collider_kind &box_world() { return *plugin().colliders.at(0); }
+
+void project(Particles &p, Items &items) {
+    tether_particles view = p.view();
+    const tether_step step{};
+    box_world().project(&view, items.data(), items.count(), &step);
+}
+
+TEST(BoxWorld, RegistersOneColliderKindThatProjects) {
+    EXPECT_EQ(plugin().abi_version, TETHER_ABI_VERSION);
+    ASSERT_EQ(plugin().register_result, 0);
+    ASSERT_EQ(plugin().colliders.size(), 1u);
+    EXPECT_TRUE(plugin().constraints.empty());
+    EXPECT_TRUE(plugin().integrators.empty());
+    EXPECT_STREQ(box_world().name, "box_world");
+    EXPECT_EQ(box_world().size, sizeof(tether_collider_kind));
+    EXPECT_NE(box_world().project, nullptr);
+    EXPECT_EQ(box_world().detect, nullptr);
+}
+
+TEST(BoxWorld, SchemaIsWellFormed) {
+    const auto problems =
+        tether_test::schema_problems(box_world().params, box_world().param_count, box_world().item_size);
+    EXPECT_TRUE(problems.empty()) << tether_test::joined(problems);
+}
+
+TEST(BoxWorld, DefaultIsTheTwentyMetreCube) {
+    Items items(box_world());
+    ASSERT_EQ(items.init(box_world().init, Particles(0).view()), "");
+    EXPECT_EQ(items.vec3("min"), (Vec3{-10, -10, -10}));
+    EXPECT_EQ(items.vec3("max"), (Vec3{10, 10, 10}));
+}
+
+TEST(BoxWorld, ClampsMovableParticlesIntoTheBoxAndLeavesTheRest) {
+    Particles p(5);
+    p.place(0, {0.5f, 0.25f, 0.75f});  // inside
+    p.place(1, {-3, 0.5f, 0.5f});      // left of it
+    p.place(2, {2, 5, -1});            // beyond a corner
+    p.place(3, {1, 0, 1});             // on the boundary
+    p.place(4, {9, 9, 9}, 0.0f);       // outside but immovable
+    Items items(box_world());
+    items.set("min", Vec3{0, 0, 0}).set("max", Vec3{1, 1, 1});
+    ASSERT_EQ(items.init(box_world().init, p.view()), "");
+    project(p, items);
+    EXPECT_EQ(p.pos(0), (Vec3{0.5f, 0.25f, 0.75f}));
+    EXPECT_EQ(p.pos(1), (Vec3{0, 0.5f, 0.5f}));
+    EXPECT_EQ(p.pos(2), (Vec3{1, 1, 0}));
+    EXPECT_EQ(p.pos(3), (Vec3{1, 0, 1}));
+    EXPECT_EQ(p.pos(4), (Vec3{9, 9, 9}));
+}
+
+// Enough particles for the vectorised body and its scalar tail to both run.
+TEST(BoxWorld, EveryParticleOfALargeCloudEndsInside) {
+    const uint32_t n = 1000;
+    Particles p(n);
+    for (uint32_t i = 0; i < n; ++i)
+        p.place(i, {float(i % 7) - 3, float(i % 11) - 5, float(i % 13) - 6});
+    Items items(box_world());
+    items.set("min", Vec3{-2, -1, -4}).set("max", Vec3{2, 3, 4});
+    ASSERT_EQ(items.init(box_world().init, p.view()), "");
+    project(p, items);
+    for (uint32_t i = 0; i < n; ++i) {
+        ASSERT_GE(p.x[i], -2.0f) << i;
+        ASSERT_LE(p.x[i], 2.0f) << i;
+        ASSERT_GE(p.y[i], -1.0f) << i;
+        ASSERT_LE(p.y[i], 3.0f) << i;
+        ASSERT_GE(p.z[i], -4.0f) << i;
+        ASSERT_LE(p.z[i], 4.0f) << i;
+    }
+}
+
+TEST(BoxWorld, InitRefusesMinGreaterThanMax) {
+    Items items(box_world());
+    items.set("min", Vec3{0, 2, 0}).set("max", Vec3{1, 1, 1});
+    const std::string err = items.init(box_world().init, Particles(0).view());
+    EXPECT_NE(err.find("min.y"), std::string::npos) << err;
+    EXPECT_NE(err.find("max.y"), std::string::npos) << err;
+}
+
+}  // namespace

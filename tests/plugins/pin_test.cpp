@@ -1,0 +1,87 @@
+// What the pin plugin promises: a movable particle is put back at its point
+// every projection; an immovable one is never touched.
+#include "plugin_fixture.h"
+
+#include <gtest/gtest.h>
+
+namespace {
+
+using tether_test::Items;
+using tether_test::Particles;
+using tether_test::Plugin;
+using Vec3 = std::array<float, 3>;
+
+const Plugin &plugin() {
+    static const Plugin p(PIN_PLUGIN_PATH);
+    return p;
+}
+const tether_constraint_kind &pin() { return *plugin().constraints.at(0); }
+
+void project(Particles &p, Items &items) {
+    tether_particles view = p.view();
+    const tether_step step{};
+    pin().project(&view, items.data(), items.count(), &step);
+}
+
+TEST(Pin, RegistersOneConstraintKindWithoutResidual) {
+    EXPECT_EQ(plugin().abi_version, TETHER_ABI_VERSION);
+    ASSERT_EQ(plugin().register_result, 0);
+    ASSERT_EQ(plugin().constraints.size(), 1u);
+    EXPECT_TRUE(plugin().colliders.empty());
+    EXPECT_TRUE(plugin().integrators.empty());
+    EXPECT_STREQ(pin().name, "pin");
+    EXPECT_EQ(pin().size, sizeof(tether_constraint_kind));
+    EXPECT_NE(pin().project, nullptr);
+    EXPECT_EQ(pin().residual, nullptr);  // a pin's error is a distance, not a relative length
+}
+
+TEST(Pin, SchemaIsWellFormed) {
+    const auto problems = tether_test::schema_problems(pin().params, pin().param_count, pin().item_size);
+    EXPECT_TRUE(problems.empty()) << tether_test::joined(problems);
+}
+
+TEST(Pin, HoldsAParticleAtTheGivenPoint) {
+    Particles p(2);
+    p.place(0, {0, 0, 0});
+    p.place(1, {5, 5, 5});
+    Items items(pin());
+    items.set("p", 1).set("at", Vec3{1, 2, 3});
+    ASSERT_EQ(items.init(pin().init, p.view()), "");
+    for (int pass = 0; pass < 3; ++pass) {
+        project(p, items);
+        EXPECT_EQ(p.pos(1), (Vec3{1, 2, 3}));
+        p.x[1] += 0.5f;  // something else pulls it away again
+    }
+    EXPECT_EQ(p.pos(0), (Vec3{0, 0, 0}));  // the other particle is not its business
+}
+
+TEST(Pin, DefaultPointIsWhereTheParticleIsWhenAdded) {
+    Particles p(1);
+    p.place(0, {0.25f, -1, 4});
+    Items items(pin());
+    items.set("p", 0);
+    ASSERT_EQ(items.init(pin().init, p.view()), "");
+    EXPECT_EQ(items.vec3("at"), (Vec3{0.25f, -1, 4}));
+    p.y[0] = -3;
+    project(p, items);
+    EXPECT_EQ(p.pos(0), (Vec3{0.25f, -1, 4}));
+}
+
+TEST(Pin, LeavesAnImmovableParticleWhereItIs) {
+    Particles p(1);
+    p.place(0, {1, 1, 1}, 0.0f);
+    Items items(pin());
+    items.set("p", 0).set("at", Vec3{0, 0, 0});
+    ASSERT_EQ(items.init(pin().init, p.view()), "");
+    project(p, items);
+    EXPECT_EQ(p.pos(0), (Vec3{1, 1, 1}));
+}
+
+TEST(Pin, InitRefusesAParticleOutOfRange) {
+    Particles p(2);
+    Items items(pin());
+    items.set("p", 2);
+    EXPECT_NE(items.init(pin().init, p.view()).find("out of range"), std::string::npos);
+}
+
+}  // namespace

@@ -1,0 +1,274 @@
+// What the stick plugin promises: a mass-weighted projection toward the rest
+// length, exact or with the square-root approximation, that never makes NaN
+// and never moves an immovable particle.
+#include "plugin_fixture.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+namespace {
+
+using tether_test::distance;
+using tether_test::Items;
+using tether_test::Particles;
+using tether_test::Plugin;
+using Vec3 = std::array<float, 3>;
+
+constexpr double kDerived = std::numeric_limits<double>::quiet_NaN();
+
+const Plugin &plugin() {
+    static const Plugin p(STICK_PLUGIN_PATH);
+    return p;
+}
+const tether_constraint_kind &stick() { return *plugin().constraints.at(0); }
+
+// Two particles joined by one stick, initialised as the host would.
+struct OneStick {
+    OneStick(Vec3 a, Vec3 b, bool approx, double rest = kDerived, float wa = 1, float wb = 1) {
+        p.place(0, a, wa);
+        p.place(1, b, wb);
+        items.set("a", 0).set("b", 1).set("approx", approx);
+        if (!std::isnan(rest)) items.set("rest", rest);
+        error = items.init(stick().init, p.view());
+    }
+    void project() {
+        tether_particles view = p.view();
+        const tether_step step{};
+        stick().project(&view, items.data(), items.count(), &step);
+    }
+    float length() const { return distance(p, 0, 1); }
+
+    Particles p{2};
+    Items items{stick()};
+    std::string error;
+};
+
+float dot(Vec3 u, Vec3 v) { return u[0] * v[0] + u[1] * v[1] + u[2] * v[2]; }
+Vec3 sub(Vec3 u, Vec3 v) { return {u[0] - v[0], u[1] - v[1], u[2] - v[2]}; }
+bool finite(Vec3 v) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); }
+
+// b = a + l·u along a unit direction u, with the rest length 1.
+const Vec3 kA = {0.25f, -0.5f, 0.125f};
+Vec3 along(float l) { return {kA[0] + l / 3, kA[1] + 2 * l / 3, kA[2] + 2 * l / 3}; }
+
+TEST(Stick, RegistersOneConstraintKind) {
+    EXPECT_EQ(plugin().abi_version, TETHER_ABI_VERSION);
+    ASSERT_EQ(plugin().register_result, 0);
+    ASSERT_EQ(plugin().constraints.size(), 1u);
+    EXPECT_TRUE(plugin().colliders.empty());
+    EXPECT_TRUE(plugin().integrators.empty());
+    EXPECT_STREQ(stick().name, "stick");
+    EXPECT_EQ(stick().size, sizeof(tether_constraint_kind));
+    EXPECT_NE(stick().init, nullptr);
+    EXPECT_NE(stick().project, nullptr);
+    EXPECT_NE(stick().residual, nullptr);
+}
+
+TEST(Stick, SchemaIsWellFormed) {
+    const auto problems = tether_test::schema_problems(stick().params, stick().param_count, stick().item_size);
+    EXPECT_TRUE(problems.empty()) << tether_test::joined(problems);
+    const auto *rest = tether_test::find_param(stick().params, stick().param_count, "rest");
+    ASSERT_NE(rest, nullptr);
+    EXPECT_EQ(rest->type, TETHER_NUMBER);
+    EXPECT_TRUE(std::isnan(rest->default_value));
+    EXPECT_EQ(rest->min, 0.0);
+    const auto *approx = tether_test::find_param(stick().params, stick().param_count, "approx");
+    ASSERT_NE(approx, nullptr);
+    EXPECT_EQ(approx->type, TETHER_BOOL);
+    EXPECT_EQ(approx->default_value, 0.0);
+    for (const char *name : {"a", "b"}) {
+        const auto *p = tether_test::find_param(stick().params, stick().param_count, name);
+        ASSERT_NE(p, nullptr) << name;
+        EXPECT_EQ(p->type, TETHER_PARTICLE) << name;
+    }
+}
+
+TEST(Stick, DerivedRestIsTheDistanceAtCreationAndHoldsExactly) {
+    for (bool approx : {false, true}) {
+        SCOPED_TRACE(approx ? "approx" : "exact");
+        OneStick s({0.1f, 0.2f, 0.3f}, {0.7f, -0.4f, 1.3f}, approx);
+        ASSERT_EQ(s.error, "");
+        EXPECT_FLOAT_EQ(float(s.items.number("rest")), s.length());
+        const auto before = s.p.x;
+        s.project();
+        EXPECT_EQ(s.p.x, before);  // bitwise: s is exactly 0 at the initial positions
+    }
+}
+
+TEST(Stick, ApproximationIsAnExactNoOpAtRestLength) {
+    OneStick s({0, 0, 0}, {3, 4, 0}, true, 5.0);  // |δ|² = r² = 25 exactly in float
+    ASSERT_EQ(s.error, "");
+    s.project();
+    EXPECT_EQ(s.p.pos(0), (Vec3{0, 0, 0}));
+    EXPECT_EQ(s.p.pos(1), (Vec3{3, 4, 0}));
+}
+
+// At length l = r(1 + ε) the exact step lands on r, and the approximation on
+// r(1 − ε²/(2 + 2ε + ε²)): it agrees to second order, always a little short.
+TEST(Stick, ExactAndApproximateAgreeToSecondOrderNearRestLength) {
+    for (float eps : {0.01f, -0.01f, 0.03f, -0.03f}) {
+        SCOPED_TRACE(eps);
+        OneStick exact(kA, along(1 + eps), false, 1.0);
+        OneStick approx(kA, along(1 + eps), true, 1.0);
+        exact.project();
+        approx.project();
+        EXPECT_NEAR(exact.length(), 1.0f, 1e-6f);
+        EXPECT_NEAR(approx.length(), exact.length(), eps * eps);
+        EXPECT_NEAR(approx.length(), 1 - eps * eps / (2 + 2 * eps + eps * eps), 1e-6f);
+    }
+}
+
+TEST(Stick, OverstretchedShortensAndCompressedLengthens) {
+    for (bool approx : {false, true}) {
+        for (float l : {1.2f, 3.0f, 0.8f, 0.3f}) {
+            SCOPED_TRACE(testing::Message() << (approx ? "approx" : "exact") << " l=" << l);
+            OneStick s(kA, along(l), approx, 1.0);
+            const Vec3 delta = sub(s.p.pos(1), s.p.pos(0));
+            s.project();
+            if (l > 1) {
+                EXPECT_LT(s.length(), l);
+                EXPECT_GT(dot(sub(s.p.pos(0), kA), delta), 0);  // a moved toward b
+            } else {
+                EXPECT_GT(s.length(), l);
+                EXPECT_LT(dot(sub(s.p.pos(0), kA), delta), 0);  // a moved away from b
+            }
+            EXPECT_LT(std::fabs(s.length() - 1), std::fabs(l - 1));
+            if (!approx) {
+                EXPECT_NEAR(s.length(), 1.0f, 1e-6f);
+            }
+        }
+    }
+}
+
+TEST(Stick, ImmovableParticleStaysExactlyStill) {
+    for (bool approx : {false, true}) {
+        SCOPED_TRACE(approx ? "approx" : "exact");
+        OneStick a_fixed(kA, along(1.5f), approx, 1.0, 0.0f, 1.0f);
+        OneStick b_fixed(kA, along(1.5f), approx, 1.0, 1.0f, 0.0f);
+        a_fixed.project();
+        b_fixed.project();
+        EXPECT_EQ(a_fixed.p.pos(0), kA);
+        EXPECT_EQ(b_fixed.p.pos(1), along(1.5f));
+        EXPECT_LT(a_fixed.length(), 1.5f);  // the movable end took the whole correction
+        EXPECT_LT(b_fixed.length(), 1.5f);
+        if (!approx) {
+            EXPECT_NEAR(a_fixed.length(), 1.0f, 1e-6f);
+        }
+    }
+}
+
+TEST(Stick, BothImmovableNeverMove) {
+    OneStick s(kA, along(2), false, 1.0, 0.0f, 0.0f);
+    ASSERT_EQ(s.error, "");
+    s.project();
+    EXPECT_EQ(s.p.pos(0), kA);
+    EXPECT_EQ(s.p.pos(1), along(2));
+}
+
+TEST(Stick, OneToThreeMassRatioMovesParticlesInTheInverseRatio) {
+    for (bool approx : {false, true}) {
+        SCOPED_TRACE(approx ? "approx" : "exact");
+        OneStick s(kA, along(1.2f), approx, 1.0, 1.0f, 1.0f / 3);  // m_a = 1, m_b = 3
+        s.project();
+        const float moved_a = std::sqrt(dot(sub(s.p.pos(0), kA), sub(s.p.pos(0), kA)));
+        const float moved_b = std::sqrt(dot(sub(s.p.pos(1), along(1.2f)), sub(s.p.pos(1), along(1.2f))));
+        ASSERT_GT(moved_b, 0);
+        EXPECT_NEAR(moved_a / moved_b, 3.0f, 1e-4f);
+    }
+}
+
+// A tetrahedron of unequal masses, every stick off its rest length: each
+// projection moves the two ends by opposite momenta, so Σ m·x is unchanged.
+TEST(Stick, ProjectionConservesLinearMomentum) {
+    const Vec3 at[4] = {{0, 0, 0}, {1.3f, 0.1f, 0}, {0.2f, 0.9f, -0.1f}, {0.4f, 0.3f, 1.7f}};
+    const float w[4] = {1.0f, 0.5f, 2.0f, 0.25f};
+    const uint32_t ends[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+    for (bool approx : {false, true}) {
+        SCOPED_TRACE(approx ? "approx" : "exact");
+        Particles p(4);
+        for (uint32_t i = 0; i < 4; ++i) p.place(i, at[i], w[i]);
+        Items items(stick(), 6);
+        for (uint32_t k = 0; k < 6; ++k)
+            items.set("a", ends[k][0], k).set("b", ends[k][1], k).set("rest", 1.0, k).set("approx", approx, k);
+        ASSERT_EQ(items.init(stick().init, p.view()), "");
+        auto momentum = [&](const std::vector<float> &x) {
+            double sum = 0;
+            for (uint32_t i = 0; i < 4; ++i) sum += x[i] / w[i];
+            return sum;
+        };
+        const double before[3] = {momentum(p.x), momentum(p.y), momentum(p.z)};
+        tether_particles view = p.view();
+        const tether_step step{};
+        stick().project(&view, items.data(), items.count(), &step);
+        EXPECT_NE(p.pos(0), at[0]);  // the projection did move things
+        EXPECT_NEAR(momentum(p.x), before[0], 1e-5);
+        EXPECT_NEAR(momentum(p.y), before[1], 1e-5);
+        EXPECT_NEAR(momentum(p.z), before[2], 1e-5);
+    }
+}
+
+TEST(Stick, CoincidentParticlesStayFiniteAndStill) {
+    const Vec3 c = {0.5f, 0.5f, 0.5f};
+    for (bool approx : {false, true}) {
+        for (double rest : {kDerived, 0.0, 1.0}) {
+            SCOPED_TRACE(testing::Message() << (approx ? "approx" : "exact") << " rest=" << rest);
+            OneStick s(c, c, approx, rest);
+            ASSERT_EQ(s.error, "");
+            s.project();
+            EXPECT_EQ(s.p.pos(0), c);
+            EXPECT_EQ(s.p.pos(1), c);
+        }
+    }
+}
+
+// r = 0 makes the approximation's 0/0 only when the particles already meet;
+// apart, both modes pull them to their mass-weighted centre in one step.
+TEST(Stick, ZeroRestLengthMeetsAtTheMassWeightedCentre) {
+    const Vec3 b = {1, 2, 3};
+    for (bool approx : {false, true}) {
+        SCOPED_TRACE(approx ? "approx" : "exact");
+        OneStick s(kA, b, approx, 0.0, 1.0f, 1.0f / 3);  // m_a = 1, m_b = 3
+        s.project();
+        ASSERT_TRUE(finite(s.p.pos(0)) && finite(s.p.pos(1)));
+        for (int k = 0; k < 3; ++k) {
+            const float centre = (kA[k] + 3 * b[k]) / 4;
+            EXPECT_NEAR(s.p.pos(0)[k], centre, 1e-6f);
+            EXPECT_NEAR(s.p.pos(1)[k], centre, 1e-6f);
+        }
+    }
+}
+
+TEST(Stick, ResidualIsRelativeLengthErrorAccumulated) {
+    Particles p(4);
+    p.place(0, {0, 0, 0});
+    p.place(1, {1.1f, 0, 0});
+    p.place(2, {0, 0, 0});
+    p.place(3, {0, 2, 0});
+    Items items(stick(), 2);
+    items.set("a", 0, 0).set("b", 1, 0).set("rest", 1.0, 0);
+    items.set("a", 2, 1).set("b", 3, 1).set("rest", 0.0, 1);  // r = 0: the length itself
+    ASSERT_EQ(items.init(stick().init, p.view()), "");
+    double sum_sq = 1.0, max = 0.5;  // accumulated onto what is there
+    const tether_particles view = p.view();
+    stick().residual(&view, items.data(), items.count(), &sum_sq, &max);
+    EXPECT_NEAR(sum_sq, 1.0 + 0.1 * 0.1 + 2.0 * 2.0, 1e-6);
+    EXPECT_NEAR(max, 2.0, 1e-6);
+}
+
+TEST(Stick, InitRefusesBadItemsWithAMessage) {
+    Particles p(2);
+    auto refused = [&](uint32_t a, uint32_t b, double rest, bool approx) {
+        Items items(stick());
+        items.set("a", a).set("b", b).set("approx", approx);
+        if (!std::isnan(rest)) items.set("rest", rest);
+        return items.init(stick().init, p.view());
+    };
+    EXPECT_NE(refused(0, 2, kDerived, false).find("out of range"), std::string::npos);
+    EXPECT_NE(refused(1, 1, kDerived, false).find("same particle"), std::string::npos);
+    EXPECT_NE(refused(0, 1, 1e20, true).find("too large"), std::string::npos);
+    EXPECT_EQ(refused(0, 1, 1e19, true), "");
+}
+
+}  // namespace
