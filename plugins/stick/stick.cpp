@@ -23,8 +23,9 @@ struct Stick {
 // stick is left alone rather than pushed along a made-up direction.
 constexpr float kCoincidentSq = 1e-30f;
 
-// One expression for |δ|² in init() and project(), so a derived rest length
-// reproduces the very same float and the first projection is an exact no-op.
+// One expression for |δ|² in init() and project(), built without FMA
+// contraction (CMakeLists.txt), so a derived rest length reproduces the very
+// same float and the first projection is an exact no-op.
 inline float length_sq(float dx, float dy, float dz) { return dx * dx + dy * dy + dz * dz; }
 
 inline float distance_sq(const tether_particles *p, uint32_t a, uint32_t b) {

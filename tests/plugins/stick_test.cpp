@@ -85,15 +85,21 @@ TEST(Stick, SchemaIsWellFormed) {
     }
 }
 
+// Over many arbitrary placements, so that r·r rounding away from |δ|² in
+// some of them would show: the derived stick must not move on its first pass.
 TEST(Stick, DerivedRestIsTheDistanceAtCreationAndHoldsExactly) {
     for (bool approx : {false, true}) {
-        SCOPED_TRACE(approx ? "approx" : "exact");
-        OneStick s({0.1f, 0.2f, 0.3f}, {0.7f, -0.4f, 1.3f}, approx);
-        ASSERT_EQ(s.error, "");
-        EXPECT_FLOAT_EQ(float(s.items.number("rest")), s.length());
-        const auto before = s.p.x;
-        s.project();
-        EXPECT_EQ(s.p.x, before);  // bitwise: s is exactly 0 at the initial positions
+        for (int k = 0; k < 64; ++k) {
+            SCOPED_TRACE(testing::Message() << (approx ? "approx" : "exact") << " k=" << k);
+            const Vec3 a = {std::sin(k * 1.1f), std::cos(k * 0.7f), 0.3f * k};
+            const Vec3 b = {a[0] + std::cos(k * 2.3f), a[1] - 0.01f * k, a[2] + std::sin(k * 0.9f)};
+            OneStick s(a, b, approx);
+            ASSERT_EQ(s.error, "");
+            EXPECT_FLOAT_EQ(float(s.items.number("rest")), s.length());
+            s.project();
+            EXPECT_EQ(s.p.pos(0), a);  // bitwise: s is exactly 0 at the initial positions
+            EXPECT_EQ(s.p.pos(1), b);
+        }
     }
 }
 
