@@ -3,3 +3,4 @@ find_package(benchmark REQUIRED)
 include(GoogleTest)
 
 add_subdirectory(plugins)
+add_subdirectory(benchmarks)

@@ -1,0 +1,10 @@
+# Benchmarks are run by hand (see stick_kernel_bench.cpp for what it
+# compares); ctest only checks, briefly, that the benchmark still runs.
+add_executable(stick_kernel_bench stick_kernel_bench.cpp)
+target_link_libraries(stick_kernel_bench PRIVATE Tether::plugin_api benchmark::benchmark_main ${CMAKE_DL_LIBS})
+target_include_directories(stick_kernel_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../plugins)
+target_compile_definitions(stick_kernel_bench PRIVATE STICK_PLUGIN_PATH="$<TARGET_FILE:stick>")
+add_dependencies(stick_kernel_bench stick)
+
+add_test(NAME stick_kernel_bench_smoke COMMAND stick_kernel_bench --benchmark_min_time=0.01)
+set_tests_properties(stick_kernel_bench_smoke PROPERTIES LABELS bench)
