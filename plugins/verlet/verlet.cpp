@@ -15,9 +15,10 @@ struct Settings {
 // For constant acceleration this is exact at the steps: x(t+dt) − 2x(t) +
 // x(t−dt) = g·dt² holds for every quadratic, so only the start x* and float
 // rounding can put it off. Every particle is computed and an immovable one is
-// selected back, so the loop has no branch and vectorises (restrict works on
-// parameters; GCC would version, then give up, on ten aliasing locals). x* ← x
-// for all: an immovable particle ends with x* = x, i.e. at rest.
+// selected back, so the loop has no branch and vectorises (one axis per call:
+// GCC honours restrict on these parameters, but did not vectorise the same
+// loop over ten restrict locals). x* ← x for all: an immovable particle ends
+// with x* = x, i.e. at rest.
 void advance_axis(uint32_t n, float *__restrict x, float *__restrict px,
                   const float *__restrict a, const float *__restrict inv_mass, float g,
                   float keep, float dt2) noexcept {
