@@ -18,20 +18,10 @@ const Plugin &plugin() {
 }
 const tether_collider_kind &box_world() { return *plugin().colliders.at(0); }
 
-void project(Particles &p, Items &items) {
-    tether_particles view = p.view();
-    const tether_step step{};
-    box_world().project(&view, items.data(), items.count(), &step);
-}
-
 TEST(BoxWorld, RegistersOneColliderKindThatProjects) {
     EXPECT_EQ(plugin().abi_version, TETHER_ABI_VERSION);
     ASSERT_EQ(plugin().register_result, 0);
-    ASSERT_EQ(plugin().colliders.size(), 1u);
-    EXPECT_TRUE(plugin().constraints.empty());
-    EXPECT_TRUE(plugin().integrators.empty());
-    EXPECT_STREQ(box_world().name, "box_world");
-    EXPECT_EQ(box_world().size, sizeof(tether_collider_kind));
+    ASSERT_EQ(plugin().kinds(), std::vector<std::string>{"collider box_world"});
     EXPECT_NE(box_world().project, nullptr);
     EXPECT_EQ(box_world().detect, nullptr);
 }
@@ -59,7 +49,7 @@ TEST(BoxWorld, ClampsMovableParticlesIntoTheBoxAndLeavesTheRest) {
     Items items(box_world());
     items.set("min", Vec3{0, 0, 0}).set("max", Vec3{1, 1, 1});
     ASSERT_EQ(items.init(box_world().init, p.view()), "");
-    project(p, items);
+    tether_test::project(box_world(), p, items);
     EXPECT_EQ(p.pos(0), (Vec3{0.5f, 0.25f, 0.75f}));
     EXPECT_EQ(p.pos(1), (Vec3{0, 0.5f, 0.5f}));
     EXPECT_EQ(p.pos(2), (Vec3{1, 1, 0}));
@@ -76,7 +66,7 @@ TEST(BoxWorld, EveryParticleOfALargeCloudEndsInside) {
     Items items(box_world());
     items.set("min", Vec3{-2, -1, -4}).set("max", Vec3{2, 3, 4});
     ASSERT_EQ(items.init(box_world().init, p.view()), "");
-    project(p, items);
+    tether_test::project(box_world(), p, items);
     for (uint32_t i = 0; i < n; ++i) {
         ASSERT_GE(p.x[i], -2.0f) << i;
         ASSERT_LE(p.x[i], 2.0f) << i;

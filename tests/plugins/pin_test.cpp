@@ -17,20 +17,10 @@ const Plugin &plugin() {
 }
 const tether_constraint_kind &pin() { return *plugin().constraints.at(0); }
 
-void project(Particles &p, Items &items) {
-    tether_particles view = p.view();
-    const tether_step step{};
-    pin().project(&view, items.data(), items.count(), &step);
-}
-
 TEST(Pin, RegistersOneConstraintKindWithoutResidual) {
     EXPECT_EQ(plugin().abi_version, TETHER_ABI_VERSION);
     ASSERT_EQ(plugin().register_result, 0);
-    ASSERT_EQ(plugin().constraints.size(), 1u);
-    EXPECT_TRUE(plugin().colliders.empty());
-    EXPECT_TRUE(plugin().integrators.empty());
-    EXPECT_STREQ(pin().name, "pin");
-    EXPECT_EQ(pin().size, sizeof(tether_constraint_kind));
+    ASSERT_EQ(plugin().kinds(), std::vector<std::string>{"constraint pin"});
     EXPECT_NE(pin().project, nullptr);
     EXPECT_EQ(pin().residual, nullptr);  // a pin's error is a distance, not a relative length
 }
@@ -48,7 +38,7 @@ TEST(Pin, HoldsAParticleAtTheGivenPoint) {
     items.set("p", 1).set("at", Vec3{1, 2, 3});
     ASSERT_EQ(items.init(pin().init, p.view()), "");
     for (int pass = 0; pass < 3; ++pass) {
-        project(p, items);
+        tether_test::project(pin(), p, items);
         EXPECT_EQ(p.pos(1), (Vec3{1, 2, 3}));
         p.x[1] += 0.5f;  // something else pulls it away again
     }
@@ -63,7 +53,7 @@ TEST(Pin, DefaultPointIsWhereTheParticleIsWhenAdded) {
     ASSERT_EQ(items.init(pin().init, p.view()), "");
     EXPECT_EQ(items.vec3("at"), (Vec3{0.25f, -1, 4}));
     p.y[0] = -3;
-    project(p, items);
+    tether_test::project(pin(), p, items);
     EXPECT_EQ(p.pos(0), (Vec3{0.25f, -1, 4}));
 }
 
@@ -73,7 +63,7 @@ TEST(Pin, LeavesAnImmovableParticleWhereItIs) {
     Items items(pin());
     items.set("p", 0).set("at", Vec3{0, 0, 0});
     ASSERT_EQ(items.init(pin().init, p.view()), "");
-    project(p, items);
+    tether_test::project(pin(), p, items);
     EXPECT_EQ(p.pos(0), (Vec3{1, 1, 1}));
 }
 

@@ -20,20 +20,10 @@ const Plugin &plugin() {
 }
 const tether_collider_kind &plane() { return *plugin().colliders.at(0); }
 
-void project(Particles &p, Items &items) {
-    tether_particles view = p.view();
-    const tether_step step{};
-    plane().project(&view, items.data(), items.count(), &step);
-}
-
 TEST(Plane, RegistersOneColliderKindThatProjects) {
     EXPECT_EQ(plugin().abi_version, TETHER_ABI_VERSION);
     ASSERT_EQ(plugin().register_result, 0);
-    ASSERT_EQ(plugin().colliders.size(), 1u);
-    EXPECT_TRUE(plugin().constraints.empty());
-    EXPECT_TRUE(plugin().integrators.empty());
-    EXPECT_STREQ(plane().name, "plane");
-    EXPECT_EQ(plane().size, sizeof(tether_collider_kind));
+    ASSERT_EQ(plugin().kinds(), std::vector<std::string>{"collider plane"});
     EXPECT_NE(plane().project, nullptr);
     EXPECT_EQ(plane().detect, nullptr);
 }
@@ -58,7 +48,7 @@ TEST(Plane, PushesParticlesBelowOntoThePlaneAndLeavesTheRest) {
     p.place(3, {1, -2, 1}, 0.0f);
     Items items(plane());
     ASSERT_EQ(items.init(plane().init, p.view()), "");
-    project(p, items);
+    tether_test::project(plane(), p, items);
     EXPECT_EQ(p.pos(0), (Vec3{1, 0, 2}));
     EXPECT_EQ(p.pos(1), (Vec3{1, 0.5f, 2}));
     EXPECT_EQ(p.pos(2), (Vec3{3, 0, 3}));
@@ -76,7 +66,7 @@ TEST(Plane, NormalisesTheNormalAndProjectsAlongIt) {
     const float h = std::sqrt(0.5f);
     EXPECT_NEAR(items.vec3("normal")[0], h, 1e-7f);
     EXPECT_NEAR(items.vec3("normal")[1], h, 1e-7f);
-    project(p, items);
+    tether_test::project(plane(), p, items);
     EXPECT_NEAR(p.x[0], h, 1e-6f);  // the nearest point of the plane
     EXPECT_NEAR(p.y[0], h, 1e-6f);
     EXPECT_EQ(p.z[0], 5.0f);         // untouched along the plane
@@ -90,7 +80,7 @@ TEST(Plane, EveryParticleOfALargeCloudEndsOnTheAllowedSide) {
     items.set("normal", Vec3{0.2f, 1, -0.3f}).set("offset", -0.5);
     ASSERT_EQ(items.init(plane().init, p.view()), "");
     const Vec3 n_hat = items.vec3("normal");
-    project(p, items);
+    tether_test::project(plane(), p, items);
     for (uint32_t i = 0; i < n; ++i)
         ASSERT_GE(n_hat[0] * p.x[i] + n_hat[1] * p.y[i] + n_hat[2] * p.z[i], -0.5f - 1e-5f) << i;
 }

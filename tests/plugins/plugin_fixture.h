@@ -43,6 +43,21 @@ class Plugin {
     Plugin(const Plugin &) = delete;
     Plugin &operator=(const Plugin &) = delete;
 
+    // "constraint stick", "collider plane", ... in registration order; a kind
+    // whose size field is not its struct's size is marked.
+    std::vector<std::string> kinds() const {
+        std::vector<std::string> names;
+        auto add = [&](const char *what, const auto &list) {
+            for (const auto *k : list)
+                names.push_back(std::string(what) + " " + k->name +
+                                (k->size == sizeof *k ? "" : " (wrong size field)"));
+        };
+        add("constraint", constraints);
+        add("collider", colliders);
+        add("integrator", integrators);
+        return names;
+    }
+
     uint32_t abi_version = 0;
     int register_result = -1;
     std::vector<const tether_constraint_kind *> constraints;
@@ -177,6 +192,13 @@ class Items {
     uint32_t param_count_, item_size_;
     std::vector<unsigned char> bytes_;
 };
+
+// Calls a constraint's or collider's project() on all of items, in pass 0.
+template <class Kind> void project(const Kind &kind, Particles &p, Items &items) {
+    tether_particles view = p.view();
+    const tether_step step{};
+    kind.project(&view, items.data(), items.count(), &step);
+}
 
 // What is wrong with a schema, one line per problem; empty when it is sound.
 inline std::vector<std::string> schema_problems(const tether_param *params, uint32_t count,

@@ -33,11 +33,7 @@ struct OneStick {
         if (!std::isnan(rest)) items.set("rest", rest);
         error = items.init(stick().init, p.view());
     }
-    void project() {
-        tether_particles view = p.view();
-        const tether_step step{};
-        stick().project(&view, items.data(), items.count(), &step);
-    }
+    void project() { tether_test::project(stick(), p, items); }
     float length() const { return distance(p, 0, 1); }
 
     Particles p{2};
@@ -56,11 +52,7 @@ Vec3 along(float l) { return {kA[0] + l / 3, kA[1] + 2 * l / 3, kA[2] + 2 * l / 
 TEST(Stick, RegistersOneConstraintKind) {
     EXPECT_EQ(plugin().abi_version, TETHER_ABI_VERSION);
     ASSERT_EQ(plugin().register_result, 0);
-    ASSERT_EQ(plugin().constraints.size(), 1u);
-    EXPECT_TRUE(plugin().colliders.empty());
-    EXPECT_TRUE(plugin().integrators.empty());
-    EXPECT_STREQ(stick().name, "stick");
-    EXPECT_EQ(stick().size, sizeof(tether_constraint_kind));
+    ASSERT_EQ(plugin().kinds(), std::vector<std::string>{"constraint stick"});
     EXPECT_NE(stick().init, nullptr);
     EXPECT_NE(stick().project, nullptr);
     EXPECT_NE(stick().residual, nullptr);
@@ -205,9 +197,7 @@ TEST(Stick, ProjectionConservesLinearMomentum) {
             return sum;
         };
         const double before[3] = {momentum(p.x), momentum(p.y), momentum(p.z)};
-        tether_particles view = p.view();
-        const tether_step step{};
-        stick().project(&view, items.data(), items.count(), &step);
+        tether_test::project(stick(), p, items);
         EXPECT_NE(p.pos(0), at[0]);  // the projection did move things
         EXPECT_NEAR(momentum(p.x), before[0], 1e-5);
         EXPECT_NEAR(momentum(p.y), before[1], 1e-5);

@@ -60,11 +60,7 @@ tether_step make_step(float dt, Vec3 g) { return {dt, {g[0], g[1], g[2]}, 0, 1, 
 TEST(Verlet, RegistersOneIntegratorKind) {
     EXPECT_EQ(plugin().abi_version, TETHER_ABI_VERSION);
     ASSERT_EQ(plugin().register_result, 0);
-    ASSERT_EQ(plugin().integrators.size(), 1u);
-    EXPECT_TRUE(plugin().constraints.empty());
-    EXPECT_TRUE(plugin().colliders.empty());
-    EXPECT_STREQ(verlet().name, "verlet");
-    EXPECT_EQ(verlet().size, sizeof(tether_integrator_kind));
+    ASSERT_EQ(plugin().kinds(), std::vector<std::string>{"integrator verlet"});
     EXPECT_NE(verlet().step, nullptr);
 }
 
