@@ -43,7 +43,7 @@ class Plugin {
     Plugin(const Plugin &) = delete;
     Plugin &operator=(const Plugin &) = delete;
 
-    // "constraint stick", "collider plane", ... in registration order; a kind
+    // "constraint stick", "collider plane", ... grouped by sort of kind; a kind
     // whose size field is not its struct's size is marked.
     std::vector<std::string> kinds() const {
         std::vector<std::string> names;
