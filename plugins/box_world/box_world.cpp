@@ -35,7 +35,7 @@ void clamp_axis(float *__restrict x, const float *__restrict inv_mass, uint32_t 
     }
 }
 
-void project(tether_particles *p, const void *items, uint32_t count, const tether_step *) noexcept {
+void project(tether_particles *p, const void *items, uint32_t count, void *, const tether_step *) noexcept {
     const Box *boxes = static_cast<const Box *>(items);
     for (uint32_t b = 0; b < count; ++b) {
         clamp_axis(p->x, p->inv_mass, p->count, boxes[b].min[0], boxes[b].max[0]);

@@ -50,7 +50,7 @@ void push_out(uint32_t count, float *__restrict x, float *__restrict y, float *_
     }
 }
 
-void project(tether_particles *p, const void *items, uint32_t count, const tether_step *) noexcept {
+void project(tether_particles *p, const void *items, uint32_t count, void *, const tether_step *) noexcept {
     const Plane *planes = static_cast<const Plane *>(items);
     for (uint32_t k = 0; k < count; ++k) push_out(p->count, p->x, p->y, p->z, p->inv_mass, planes[k]);
 }

@@ -193,11 +193,18 @@ class Items {
     std::vector<unsigned char> bytes_;
 };
 
-// Calls a constraint's or collider's project() on all of items, in pass 0.
-template <class Kind> void project(const Kind &kind, Particles &p, Items &items) {
+// Calls a constraint's project() on all of items, in pass 0.
+inline void project(const tether_constraint_kind &kind, Particles &p, Items &items) {
     tether_particles view = p.view();
     const tether_step step{};
     kind.project(&view, items.data(), items.count(), &step);
+}
+
+// Calls a collider's project() on all of items, in pass 0; these colliders keep no state.
+inline void project(const tether_collider_kind &kind, Particles &p, Items &items) {
+    tether_particles view = p.view();
+    const tether_step step{};
+    kind.project(&view, items.data(), items.count(), nullptr, &step);
 }
 
 // What is wrong with a schema, one line per problem; empty when it is sound.
