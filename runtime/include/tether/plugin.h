@@ -104,6 +104,17 @@ typedef struct tether_contacts {
     void (*emit)(void *host, const tether_contact *c);
 } tether_contacts;
 
+/* ---- Drawing: how a kind shows itself in pictures (optional) ------------- */
+
+typedef struct tether_draw {
+    void *host;
+    void (*line)(void *host, const float a[3], const float b[3], uint32_t rgba);
+    void (*triangle)(void *host, const float a[3], const float b[3], const float c[3], uint32_t rgba);
+} tether_draw;
+
+#define TETHER_RGBA(r, g, b, a) \
+    ((uint32_t)(r) | ((uint32_t)(g) << 8) | ((uint32_t)(b) << 16) | ((uint32_t)(a) << 24))
+
 /* ---- Kinds --------------------------------------------------------------- */
 
 typedef struct tether_constraint_kind {
@@ -125,6 +136,9 @@ typedef struct tether_constraint_kind {
      * NULL; counters() adds the items' counts to totals[0 ..]. */
     const char *const *counter_names;
     void (*counters)(const void *items, uint32_t count, uint64_t *totals);
+    /* Optional: draw the items (a stick coloured by its strain). Without it
+     * the host draws lines between each item's particles. */
+    void (*draw)(const tether_particles *p, const void *items, uint32_t count, const tether_draw *out);
 } tether_constraint_kind;
 
 typedef struct tether_collider_kind {
@@ -147,6 +161,9 @@ typedef struct tether_collider_kind {
      * pure function of the items, so the host may rebuild it at any time. */
     void *(*prepare)(const tether_particles *p, const void *items, uint32_t count);
     void (*release)(void *state);
+    /* Optional: draw the items (world pieces as triangles, a box as lines). */
+    void (*draw)(const tether_particles *p, const void *items, uint32_t count, void *state,
+                 const tether_draw *out);
 } tether_collider_kind;
 
 typedef struct tether_world tether_world;
