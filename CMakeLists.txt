@@ -15,7 +15,8 @@ option(TETHER_TESTS "Build the tests and benchmarks" ON)
 if(TETHER_NATIVE)
   add_compile_options($<$<CONFIG:Release>:-march=native>)
 endif()
-add_compile_options(-Wall -Wextra)
+# Kind structs grow by appending optional fields, left zero by older initialisers.
+add_compile_options(-Wall -Wextra -Wno-missing-field-initializers)
 
 include(GNUInstallDirs)
 # Same layout in the build tree and under an install prefix, so the
