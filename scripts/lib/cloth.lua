@@ -11,7 +11,7 @@
 -- Pinned particles get mass 0 (immovable), as in scripts/cloth.lua. Every
 -- stick uses the square-root approximation unless approx = false: the paper's
 -- cloth trick, and what the reference cloth does.
--- Both builders return { particles = ..., sticks = { {a, b, item}, ... },
+-- Both builders return { particles = ..., sticks = { {a = , b = , item = }, ... },
 -- pinned = { particle, ... } } (stick records: see sticks.lua).
 local options = require "options"
 local sticks = require "sticks"
@@ -46,7 +46,8 @@ local pinned_rule = options.custom {
 --   mass        mass of each movable particle, kg (> 0)                      1
 --   diagonal    one diagonal per quad, (i, j)–(i+1, j+1)                     true
 --   shear       the other diagonal too, (i+1, j)–(i, j+1)                    false
---   bend        sticks skipping one particle, (i, j)–(i+2, j) and (i, j)–(i, j+2), which resist folding  false
+--   bend        sticks skipping one particle, (i, j)–(i+2, j) and (i, j)–(i, j+2),
+--               which resist folding                                         false
 --   approx      square-root approximation                                    true
 --   group       a w:group{...} for the sticks' pass count                    none
 --   pinned      { {i, j}, ... } or function(i, j) -> bool: immovable particles  none
