@@ -153,3 +153,18 @@ test("drop_cloth (flat reference cloth) falls and hangs finite after 600 steps a
   local x, y1, z = w:pos(w:particle_at(n))
   expect(x):eq(1); expect(y1):eq(0); expect(z):eq(0)
 end)
+
+test("group = w:group{iterations = 1} gives a cloth its own pass count", function()
+  -- The paper relaxes cloth once per step. Against the world's 8 passes, one
+  -- pass leaves a hanging 16×16 cloth clearly more stretched (measured RMS
+  -- 0.036 with 8 passes, 0.158 with 1, after 300 steps): a factor 2 is safe.
+  local function rms(group_iterations)
+    local w = tether.world { iterations = 8 }
+    local group = group_iterations and w:group { iterations = group_iterations } or nil
+    cloth.grid(w, { nx = 16, pinned = { { 1, 1 }, { 16, 1 } }, group = group })
+    w:step(300)
+    return w:stats().rms_stretch
+  end
+  local own, world = rms(1), rms(nil)
+  expect(own, "rms stretch with 1 pass"):gt(2 * world)
+end)
