@@ -16,7 +16,7 @@ add_library(tether_runtime STATIC
 target_include_directories(tether_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tether_runtime PUBLIC Tether::plugin_api PkgConfig::LUA ${CMAKE_DL_LIBS})
 
-add_executable(tether cli/main.cpp cli/run_command.cpp cli/test_command.cpp cli/plugins_command.cpp)
+add_executable(tether cli/main.cpp cli/options.cpp cli/run_command.cpp cli/test_command.cpp cli/plugins_command.cpp)
 target_link_libraries(tether PRIVATE tether_runtime)
 # Plugins are opened at run time, so building `tether` builds them too.
 add_dependencies(tether verlet stick pin box_world plane)

@@ -1,5 +1,6 @@
 #include "cli/commands.h"
 #include "cli/json_writer.h"
+#include "cli/options.h"
 #include "lua/lua_host.h"
 
 #include <chrono>
@@ -17,39 +18,30 @@ struct RunOptions {
     lua::Args set;
 };
 
+std::vector<Option> run_options(RunOptions *o) {
+    return {
+        {"--steps", "N", "steps to run after the scene is built (default 600)",
+         [o](const std::string &v, std::string *why) {
+             return parse_whole(v, 0, 1LL << 40, &o->steps) || (*why = "expected a whole number >= 0", false);
+         }},
+        {"--set", "KEY=VALUE", "tether.args.KEY = VALUE for the scene (numbers converted); repeatable",
+         [o](const std::string &v, std::string *why) {
+             const size_t eq = v.find('=');
+             if (eq == std::string::npos || eq == 0) return *why = "expected key=value", false;
+             o->set[v.substr(0, eq)] = v.substr(eq + 1);
+             return true;
+         }},
+        {"--json", nullptr, "print one JSON object of results instead of a summary",
+         [o](const std::string &, std::string *) { return o->json = true; }},
+    };
+}
+
 bool parse(const Arguments &args, RunOptions *o, std::string *error) {
-    for (size_t i = 0; i < args.size(); ++i) {
-        const std::string &a = args[i];
-        auto next = [&](const char *what) -> const std::string * {
-            if (i + 1 >= args.size()) {
-                *error = a + " needs " + what;
-                return nullptr;
-            }
-            return &args[++i];
-        };
-        if (a == "--json") {
-            o->json = true;
-        } else if (a == "--steps") {
-            const std::string *v = next("a step count");
-            if (!v) return false;
-            char *end = nullptr;
-            o->steps = std::strtoll(v->c_str(), &end, 10);
-            if (v->empty() || *end || o->steps < 0) return *error = "--steps " + *v + ": expected a whole number ≥ 0", false;
-        } else if (a == "--set") {
-            const std::string *v = next("key=value");
-            if (!v) return false;
-            const size_t eq = v->find('=');
-            if (eq == std::string::npos || eq == 0) return *error = "--set " + *v + ": expected key=value", false;
-            o->set[v->substr(0, eq)] = v->substr(eq + 1);
-        } else if (a.rfind("--", 0) == 0) {
-            return *error = "unknown option " + a, false;
-        } else if (o->scene.empty()) {
-            o->scene = a;
-        } else {
-            return *error = "more than one scene given: " + o->scene + " and " + a, false;
-        }
-    }
-    if (o->scene.empty()) return *error = "no scene given (tether run SCENE.lua)", false;
+    std::vector<std::string> positional;
+    if (!parse_options(args, run_options(o), &positional, error)) return false;
+    if (positional.empty()) return *error = "no scene given (tether run SCENE.lua)", false;
+    if (positional.size() > 1) return *error = "more than one scene given: " + positional[0] + " and " + positional[1], false;
+    o->scene = positional[0];
     return true;
 }
 

@@ -10,6 +10,23 @@ namespace tether::lua {
 std::string describe_value(lua_State *L, int index) {
     index = lua_absindex(L, index);
     std::string s;
+    if (lua_type(L, index) == LUA_TTABLE && lua_rawlen(L, index) <= 4) {  // a short list: {0, nan, 1}
+        const lua_Integer n = lua_Integer(lua_rawlen(L, index));
+        s = "{";
+        for (lua_Integer k = 1; k <= n; ++k) {
+            lua_geti(L, index, k);
+            s += (k > 1 ? ", " : "") + describe_value(L, -1);
+            lua_pop(L, 1);
+        }
+        if (n == 0)
+            for (const char *key : {"x", "y", "z"}) {
+                lua_getfield(L, index, key);
+                if (!lua_isnil(L, -1)) s += std::string(s.size() > 1 ? ", " : "") + key + " = " + describe_value(L, -1);
+                lua_pop(L, 1);
+            }
+        return s + "}";
+    }
+    if (lua_type(L, index) == LUA_TNUMBER && std::isnan(lua_tonumber(L, index))) return "nan";
     if (lua_type(L, index) == LUA_TSTRING) {
         s = "\"" + std::string(lua_tostring(L, index)) + "\"";
     } else {

@@ -3,6 +3,7 @@
 #include "lua/lua_schema.h"
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <string>
 
@@ -35,7 +36,11 @@ constexpr tether_param particle_params[] = {
 };
 
 uint32_t check_whole(lua_State *L, const char *what, const char *key, double v) {
-    if (v != std::floor(v)) luaL_error(L, "%s: parameter '%s' = %g: must be a whole number", what, key, v);
+    if (v != std::floor(v)) {
+        char text[32];
+        std::snprintf(text, sizeof text, "%g", v);
+        luaL_error(L, "%s: parameter '%s' = %s: must be a whole number", what, key, text);
+    }
     return uint32_t(v);
 }
 
