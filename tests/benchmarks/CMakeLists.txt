@@ -8,3 +8,11 @@ add_dependencies(stick_kernel_bench stick)
 
 add_test(NAME stick_kernel_bench_smoke COMMAND stick_kernel_bench --benchmark_min_time=0.01)
 set_tests_properties(stick_kernel_bench_smoke PROPERTIES LABELS bench)
+
+add_executable(cloth_step_bench cloth_step_bench.cpp)
+target_link_libraries(cloth_step_bench PRIVATE tether_runtime benchmark::benchmark_main)
+target_compile_definitions(cloth_step_bench PRIVATE BUILTIN_PLUGIN_DIR="${TETHER_PLUGIN_OUTPUT_DIR}"
+                           REFERENCE_CLOTH_SCENE="${CMAKE_SOURCE_DIR}/scripts/cloth.lua")
+add_dependencies(cloth_step_bench verlet stick)
+add_test(NAME cloth_step_bench_smoke COMMAND cloth_step_bench --benchmark_min_time=0.01)
+set_tests_properties(cloth_step_bench_smoke PROPERTIES LABELS bench)

@@ -1,0 +1,39 @@
+// A whole step of the 128×128 reference cloth at 8 iterations, as `tether run
+// scripts/cloth.lua` takes it (the scene built by Lua, plugins loaded by the
+// catalog), against the plain hand-written loop of the same algorithm
+// (bench/reference_cloth_loop) in the same process. The ratio of the two is
+// the runtime's overhead.
+#include "bench/reference_cloth_loop.h"
+#include "lua/lua_host.h"
+
+#include <benchmark/benchmark.h>
+
+namespace {
+
+constexpr int kN = 128, kIterations = 8;
+
+void PlainLoop(benchmark::State &state) {
+    tether::bench::ReferenceClothLoop cloth(kN, kIterations);
+    for (auto _ : state) cloth.step();
+    state.counters["s_per_projection"] = benchmark::Counter(
+        double(state.iterations()) * kIterations * cloth.sticks(), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(PlainLoop)->Unit(benchmark::kMillisecond);
+
+void TetherRun(benchmark::State &state) {
+    tether::PluginCatalog catalog({BUILTIN_PLUGIN_DIR});
+    tether::lua::LuaHost host(catalog, {{"n", std::to_string(kN)}, {"iterations", std::to_string(kIterations)}});
+    std::string error;
+    tether::World *world = host.run_scene(REFERENCE_CLOTH_SCENE, &error);
+    if (!world) {
+        state.SkipWithError(error.c_str());
+        return;
+    }
+    for (auto _ : state) world->step();
+    const double sticks = world->stats().constraints["stick"];
+    state.counters["s_per_projection"] = benchmark::Counter(
+        double(state.iterations()) * kIterations * sticks, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(TetherRun)->Unit(benchmark::kMillisecond);
+
+}  // namespace
