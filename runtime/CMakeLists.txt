@@ -4,7 +4,9 @@ configure_file(lua/scene_test_source.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/scene_te
 
 add_library(tether_runtime STATIC
   core/particles.cpp
+  core/colouring.cpp
   core/constraint_batch.cpp
+  core/thread_pool.cpp
   core/contacts.cpp
   core/world.cpp
   plugins/plugin_catalog.cpp
@@ -14,7 +16,8 @@ add_library(tether_runtime STATIC
   bench/reference_cloth_loop.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/scene_test_source.cpp)
 target_include_directories(tether_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(tether_runtime PUBLIC Tether::plugin_api PkgConfig::LUA ${CMAKE_DL_LIBS})
+find_package(Threads REQUIRED)
+target_link_libraries(tether_runtime PUBLIC Tether::plugin_api PkgConfig::LUA Threads::Threads ${CMAKE_DL_LIBS})
 
 add_executable(tether cli/main.cpp cli/options.cpp cli/run_command.cpp cli/test_command.cpp cli/plugins_command.cpp)
 target_link_libraries(tether PRIVATE tether_runtime)

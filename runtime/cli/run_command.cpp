@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 
 namespace tether::cli {
 
@@ -13,6 +14,8 @@ namespace {
 
 struct RunOptions {
     std::string scene;
+    std::optional<Solver> solver;
+    std::optional<uint32_t> threads;
     long long steps = 600;
     bool json = false;
     lua::Args set;
@@ -31,6 +34,20 @@ std::vector<Option> run_options(RunOptions *o) {
              o->set[v.substr(0, eq)] = v.substr(eq + 1);
              return true;
          }},
+        {"--solver", "NAME", "override the scene's solver: gauss_seidel or coloured",
+         [o](const std::string &v, std::string *why) {
+             Solver s;
+             if (!parse_solver(v, &s)) return *why = std::string("expected ") + solver_names, false;
+             o->solver = s;
+             return true;
+         }},
+        {"--threads", "K", "override the scene's thread count (coloured solver)",
+         [o](const std::string &v, std::string *why) {
+             long long k;
+             if (!parse_whole(v, 1, 256, &k)) return *why = "expected a whole number in 1..256", false;
+             o->threads = uint32_t(k);
+             return true;
+         }},
         {"--json", nullptr, "print one JSON object of results instead of a summary",
          [o](const std::string &, std::string *) { return o->json = true; }},
     };
@@ -45,7 +62,7 @@ bool parse(const Arguments &args, RunOptions *o, std::string *error) {
     return true;
 }
 
-void print_json(const RunOptions &o, const Stats &s, const std::vector<std::string> &plugins, double ms_per_step) {
+void print_json(const RunOptions &o, const WorldSettings &settings, const Stats &s, const std::vector<std::string> &plugins, double ms_per_step) {
     JsonWriter j;
     j.begin().key("scene").value(o.scene).key("steps").value(s.steps).key("particles").value(s.particles);
     j.key("constraints").begin();
@@ -53,6 +70,8 @@ void print_json(const RunOptions &o, const Stats &s, const std::vector<std::stri
     j.end().key("colliders").begin();
     for (const auto &[kind, n] : s.colliders) j.key(kind).value(n);
     j.end().key("inert_constraints").value(s.inert_constraints);
+    j.key("solver").value(solver_name(settings.solver)).key("threads").value(settings.threads);
+    j.key("colours").value(s.colours);
     j.key("plugins_loaded").begin_array();
     for (const std::string &p : plugins) j.value(p);
     j.end_array();
@@ -95,13 +114,15 @@ int run_command(const Arguments &args) {
         std::cerr << "tether run: " << error << "\n";
         return 1;
     }
+    if (o.solver || o.threads)
+        world->set_solver(o.solver.value_or(world->settings().solver), o.threads.value_or(world->settings().threads));
     const auto start = std::chrono::steady_clock::now();
     for (long long i = 0; i < o.steps; ++i) world->step();
     const std::chrono::duration<double, std::milli> elapsed = std::chrono::steady_clock::now() - start;
     const double ms_per_step = o.steps ? elapsed.count() / double(o.steps) : 0;
 
     const Stats s = world->stats();
-    if (o.json) print_json(o, s, catalog.loaded(), ms_per_step);
+    if (o.json) print_json(o, world->settings(), s, catalog.loaded(), ms_per_step);
     else print_summary(o, s, catalog.loaded(), ms_per_step);
     return s.has_nan ? 1 : 0;
 }

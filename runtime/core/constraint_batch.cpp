@@ -1,15 +1,23 @@
 #include "core/constraint_batch.h"
 
+#include "core/colouring.h"
+
 #include <algorithm>
 #include <cstring>
 #include <numeric>
 
 namespace tether {
 
-uint32_t ConstraintBatch::add(const void *record, uint32_t group, bool inert) {
+ConstraintBatch::ConstraintBatch(const tether_constraint_kind *kind) : kind_(kind), per_item_(0) {
+    for (uint32_t i = 0; i < kind->param_count; ++i) per_item_ += kind->params[i].type == TETHER_PARTICLE;
+}
+
+uint32_t ConstraintBatch::add(const void *record, const std::vector<uint32_t> &particles, uint32_t group,
+                              bool inert) {
     const uint32_t id = size();
     const auto *bytes = static_cast<const std::byte *>(record);
     bytes_.insert(bytes_.end(), bytes, bytes + kind_->item_size);
+    particles_.insert(particles_.end(), particles.begin(), particles.begin() + per_item_);
     group_of_slot_.push_back(group);
     inert_of_slot_.push_back(inert);
     slot_of_id_.push_back(id);
@@ -19,39 +27,71 @@ uint32_t ConstraintBatch::add(const void *record, uint32_t group, bool inert) {
     return id;
 }
 
-void ConstraintBatch::prepare(const std::vector<uint32_t> &group_passes, bool groups_changed) {
-    if (!dirty_ && !groups_changed) return;
-    dirty_ = false;
-    const uint32_t n = size();
-    auto passes_of = [&](uint32_t slot) {
-        return inert_of_slot_[slot] ? 0u : group_passes[group_of_slot_[slot]];
-    };
-    std::vector<uint32_t> order(n);
-    std::iota(order.begin(), order.end(), 0u);
-    std::stable_sort(order.begin(), order.end(),
-                     [&](uint32_t a, uint32_t b) { return passes_of(a) > passes_of(b); });
-
-    const size_t size = kind_->item_size;
+void ConstraintBatch::reorder(const std::vector<uint32_t> &order) {
+    const size_t size = kind_->item_size, n = order.size();
     std::vector<std::byte> bytes(bytes_.size());
-    std::vector<uint32_t> group(n), id(n);
+    std::vector<uint32_t> particles(particles_.size()), group(n), id(n);
     std::vector<uint8_t> inert(n);
-    for (uint32_t slot = 0; slot < n; ++slot) {
+    for (size_t slot = 0; slot < n; ++slot) {
         const uint32_t from = order[slot];
         std::memcpy(bytes.data() + slot * size, bytes_.data() + from * size, size);
+        std::copy_n(particles_.begin() + size_t(from) * per_item_, per_item_, particles.begin() + slot * per_item_);
         group[slot] = group_of_slot_[from];
         inert[slot] = inert_of_slot_[from];
         id[slot] = id_of_slot_[from];
-        slot_of_id_[id[slot]] = slot;
+        slot_of_id_[id[slot]] = uint32_t(slot);
     }
     bytes_.swap(bytes);
+    particles_.swap(particles);
     group_of_slot_.swap(group);
     inert_of_slot_.swap(inert);
     id_of_slot_.swap(id);
+}
 
-    const uint32_t max_passes = n ? passes_of(0) : 0;
-    active_in_pass_.assign(max_passes, 0);
-    for (uint32_t slot = 0; slot < n; ++slot)
-        for (uint32_t pass = 0; pass < passes_of(slot); ++pass) ++active_in_pass_[pass];
+void ConstraintBatch::prepare(const std::vector<uint32_t> &group_passes, bool groups_changed, Solver solver,
+                              uint32_t particle_count) {
+    if (!dirty_ && !groups_changed && solver == solver_) return;
+    dirty_ = false;
+    solver_ = solver;
+    const uint32_t n = size();
+    auto passes_of = [&](uint32_t slot) { return inert_of_slot_[slot] ? 0u : group_passes[group_of_slot_[slot]]; };
+
+    // Build order is the id order: start from it, so a re-prepare after a
+    // solver change gives the same ranges as a first prepare.
+    std::vector<uint32_t> order(slot_of_id_.begin(), slot_of_id_.end());
+    std::stable_sort(order.begin(), order.end(),
+                     [&](uint32_t a, uint32_t b) { return passes_of(a) > passes_of(b); });
+    reorder(order);
+
+    ranges_.clear();
+    colours_ = 0;
+    for (uint32_t begin = 0; begin < n;) {
+        const uint32_t passes = passes_of(begin);
+        uint32_t end = begin;
+        while (end < n && passes_of(end) == passes) ++end;
+        if (passes == 0) break;  // inert items, last
+        if (solver == Solver::gauss_seidel || per_item_ == 0) {
+            ranges_.push_back({begin, end, passes, false});
+        } else {
+            const std::vector<uint32_t> block(particles_.begin() + size_t(begin) * per_item_,
+                                              particles_.begin() + size_t(end) * per_item_);
+            const Colouring c = colour_items(block, per_item_, particle_count);
+            std::vector<uint32_t> whole(n);
+            std::iota(whole.begin(), whole.end(), 0u);
+            for (uint32_t k = 0; k < c.order.size(); ++k) whole[begin + k] = begin + c.order[k];
+            reorder(whole);
+            for (uint32_t colour = 0; colour < c.colours(); ++colour)
+                ranges_.push_back({begin + c.begin[colour], begin + c.begin[colour + 1], passes, true});
+            colours_ = std::max(colours_, c.colours());
+        }
+        begin = end;
+    }
+}
+
+uint32_t ConstraintBatch::active_in_pass(uint32_t pass) const {
+    uint32_t n = 0;
+    for (const Range &r : ranges_) n += r.passes > pass ? r.end - r.begin : 0;
+    return n;
 }
 
 }  // namespace tether

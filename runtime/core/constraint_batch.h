@@ -1,12 +1,14 @@
 #pragma once
 // All constraints of one kind in one world: item records packed contiguously,
-// ordered so that relaxation pass k projects a prefix of them in one call.
+// cut into ranges that relaxation projects one call each.
 //
 // A constraint group (a body, a cloth) may ask for more passes than the world.
 // Items are kept sorted by their group's pass count, largest first (stable, so
 // build order survives within a count), which makes "every item whose group
-// still wants pass k" a prefix. Items whose particles are all immovable are
-// inert: stored and counted, never projected.
+// still wants pass k" a prefix of the ranges. With the coloured solver, each
+// pass count's items are further ordered by colour, one range per colour, and
+// a range's items share no particle. Items whose particles are all immovable
+// are inert: stored and counted, never projected.
 #include <tether/plugin.h>
 
 #include <cstddef>
@@ -15,41 +17,56 @@
 
 namespace tether {
 
+enum class Solver { gauss_seidel, coloured };
+
 class ConstraintBatch {
 public:
-    explicit ConstraintBatch(const tether_constraint_kind *kind) : kind_(kind) {}
+    struct Range {
+        uint32_t begin, end;  // slots
+        uint32_t passes;      // projected in passes 0 .. passes-1
+        bool independent;     // no two items share a particle
+    };
+
+    explicit ConstraintBatch(const tether_constraint_kind *kind);
 
     const tether_constraint_kind *kind() const { return kind_; }
 
-    // Appends a filled record; returns its id (stable across reordering).
-    uint32_t add(const void *record, uint32_t group, bool inert);
+    // Appends a filled record and its particles; returns its id (stable across reordering).
+    uint32_t add(const void *record, const std::vector<uint32_t> &particles, uint32_t group, bool inert);
 
     uint32_t size() const { return static_cast<uint32_t>(group_of_slot_.size()); }
     uint32_t inert() const { return inert_; }
-
-    // Reorders for the given per-group pass counts; cheap when nothing changed.
-    void prepare(const std::vector<uint32_t> &group_passes, bool groups_changed);
-
-    // Items to project in pass `pass`; valid after prepare().
-    uint32_t active_in_pass(uint32_t pass) const {
-        return pass < active_in_pass_.size() ? active_in_pass_[pass] : 0;
-    }
-    void *items() { return bytes_.data(); }
-    const void *items() const { return bytes_.data(); }
     uint32_t active() const { return size() - inert_; }
 
-    void *item(uint32_t id) { return bytes_.data() + size_t(slot_of_id_[id]) * kind_->item_size; }
+    // Reorders for the given per-group pass counts and solver; cheap when nothing changed.
+    void prepare(const std::vector<uint32_t> &group_passes, bool groups_changed, Solver solver,
+                 uint32_t particle_count);
+
+    // Valid after prepare(), ordered by passes, largest first.
+    const std::vector<Range> &ranges() const { return ranges_; }
+    uint32_t active_in_pass(uint32_t pass) const;
+    uint32_t colours() const { return colours_; }
+
+    void *items() { return bytes_.data(); }
+    const void *items() const { return bytes_.data(); }
+    std::byte *slot(uint32_t s) { return bytes_.data() + size_t(s) * kind_->item_size; }
+    void *item(uint32_t id) { return slot(slot_of_id_[id]); }
 
 private:
+    void reorder(const std::vector<uint32_t> &order);
+
     const tether_constraint_kind *kind_;
+    uint32_t per_item_;  // particles per item: the kind's TETHER_PARTICLE parameters
     std::vector<std::byte> bytes_;
+    std::vector<uint32_t> particles_;  // per_item_ per slot
     std::vector<uint32_t> group_of_slot_;
     std::vector<uint8_t> inert_of_slot_;
     std::vector<uint32_t> slot_of_id_;
     std::vector<uint32_t> id_of_slot_;
-    std::vector<uint32_t> active_in_pass_;
-    uint32_t inert_ = 0;
+    std::vector<Range> ranges_;
+    uint32_t inert_ = 0, colours_ = 0;
     bool dirty_ = false;
+    Solver solver_ = Solver::gauss_seidel;
 };
 
 }  // namespace tether

@@ -5,6 +5,14 @@
 
 namespace tether {
 
+bool parse_solver(const std::string &name, Solver *out) {
+    if (name == "gauss_seidel") return *out = Solver::gauss_seidel, true;
+    if (name == "coloured") return *out = Solver::coloured, true;
+    return false;
+}
+
+const char *solver_name(Solver s) { return s == Solver::coloured ? "coloured" : "gauss_seidel"; }
+
 World::World(const tether_integrator_kind *integrator, std::vector<std::byte> integrator_settings,
              const WorldSettings &settings)
     : settings_(settings), integrator_(integrator), integrator_settings_(std::move(integrator_settings)) {
@@ -26,6 +34,12 @@ uint32_t World::add_group(uint32_t iterations) {
     return group_count() - 1;
 }
 
+void World::set_solver(Solver solver, uint32_t threads) {
+    settings_.solver = solver;
+    settings_.threads = std::max(1u, threads);
+    pool_.reset();
+}
+
 void World::set_iterations(uint32_t iterations) {
     settings_.iterations = iterations;
     group_passes_[0] = iterations;
@@ -42,7 +56,7 @@ uint32_t World::add_constraint(const tether_constraint_kind *kind, const void *r
                                const std::vector<uint32_t> &particles, uint32_t group) {
     const bool inert = std::all_of(particles.begin(), particles.end(),
                                    [&](uint32_t i) { return particles_.inv_mass[i] == 0; });
-    return batch_for(kind).add(record, group, inert);
+    return batch_for(kind).add(record, particles, group, inert);
 }
 
 static ColliderBatch *find_batch(std::vector<ColliderBatch> &batches, const tether_collider_kind *kind) {
@@ -73,7 +87,9 @@ uint32_t World::add_collider(const tether_collider_kind *kind, const void *recor
 }
 
 void World::prepare() {
-    for (ConstraintBatch &b : constraints_) b.prepare(group_passes_, groups_changed_);
+    for (ConstraintBatch &b : constraints_)
+        b.prepare(group_passes_, groups_changed_, settings_.solver, particles_.size());
+    if (settings_.threads > 1 && !pool_) pool_ = std::make_unique<ThreadPool>(settings_.threads);
     groups_changed_ = false;
     for (ColliderBatch &c : colliders_) {
         if (!c.dirty || !c.kind->prepare) continue;
@@ -119,12 +135,59 @@ void World::relax(const tether_step &step) {
     tether_step s = step;
     for (uint32_t pass = 0; pass < s.passes; ++pass) {
         s.pass = pass;
-        for (ConstraintBatch &b : constraints_)
-            if (const uint32_t n = b.active_in_pass(pass)) b.kind()->project(&view_, b.items(), n, &s);
+        for (ConstraintBatch &b : constraints_) {
+            // Gauss–Seidel ranges of every group still relaxing are adjacent
+            // slots: one call takes them all.
+            ConstraintBatch::Range merged{0, 0, 0, false};
+            for (const ConstraintBatch::Range &r : b.ranges()) {
+                if (r.passes <= pass) break;
+                if (!r.independent && !merged.independent && merged.end == r.begin && merged.end > merged.begin) {
+                    merged.end = r.end;
+                    continue;
+                }
+                if (merged.end > merged.begin) project(b, merged, s);
+                merged = r;
+            }
+            if (merged.end > merged.begin) project(b, merged, s);
+        }
         if (!contacts_.empty()) contacts_.project(view_);
         if (any_collider_project_)
             for (const ColliderBatch &c : colliders_)
                 if (c.kind->project) c.kind->project(&view_, c.items.data(), c.count, c.state, &s);
+    }
+}
+
+namespace {
+
+// Below this many items a range is not worth waking other threads for.
+constexpr uint32_t kItemsPerThread = 2048;
+
+struct SplitRange {
+    const tether_constraint_kind *kind;
+    tether_particles *view;
+    std::byte *items;
+    uint32_t count;
+    const tether_step *step;
+};
+
+void project_share(void *context, uint32_t worker, uint32_t workers) {
+    const SplitRange &r = *static_cast<SplitRange *>(context);
+    const uint32_t begin = uint32_t(uint64_t(r.count) * worker / workers);
+    const uint32_t end = uint32_t(uint64_t(r.count) * (worker + 1) / workers);
+    if (end > begin) r.kind->project(r.view, r.items + size_t(begin) * r.kind->item_size, end - begin, r.step);
+}
+
+}  // namespace
+
+void World::project(ConstraintBatch &b, const ConstraintBatch::Range &r, const tether_step &step) {
+    tether_step s = step;
+    s.independent = r.independent;
+    const uint32_t n = r.end - r.begin;
+    if (pool_ && r.independent && n >= kItemsPerThread * pool_->size()) {
+        SplitRange split{b.kind(), &view_, b.slot(r.begin), n, &s};
+        pool_->run(project_share, &split);
+    } else {
+        b.kind()->project(&view_, b.slot(r.begin), n, &s);
     }
 }
 
@@ -138,6 +201,7 @@ Stats World::stats() {
     uint64_t measured = 0;
     for (ConstraintBatch &b : constraints_) {
         st.constraints[b.kind()->name] += b.size();
+        st.colours = std::max(st.colours, b.colours());
         st.inert_constraints += b.inert();
         const tether_constraint_kind *k = b.kind();
         if (k->counters && b.size() > 0) {

@@ -6,10 +6,12 @@
 #include "core/constraint_batch.h"
 #include "core/contacts.h"
 #include "core/particles.h"
+#include "core/thread_pool.h"
 
 #include <tether/plugin.h>
 
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -29,7 +31,14 @@ struct WorldSettings {
     float gravity[3] = {0, -9.81f, 0};
     float dt = 1.f / 60;
     uint32_t iterations = 8;  // relaxation passes of the default group
+    Solver solver = Solver::gauss_seidel;
+    uint32_t threads = 1;     // used by the coloured solver
 };
+
+// "gauss_seidel" or "coloured"; false for anything else.
+bool parse_solver(const std::string &name, Solver *out);
+const char *solver_name(Solver s);
+inline constexpr const char *solver_names = "\"gauss_seidel\" or \"coloured\"";
 
 struct Stats {
     uint64_t steps = 0;
@@ -38,6 +47,7 @@ struct Stats {
     std::map<std::string, uint32_t> colliders;
     std::map<std::string, uint64_t> counters;  // "kind.counter" → total
     uint32_t inert_constraints = 0;
+    uint32_t colours = 0;  // most colours of any kind, with the coloured solver
     double max_stretch = 0, rms_stretch = 0;
     double kinetic_energy = 0, potential_energy = 0;
     bool has_nan = false;
@@ -62,6 +72,7 @@ public:
     uint32_t add_group(uint32_t iterations);
     uint32_t group_count() const { return uint32_t(group_passes_.size()); }
     void set_iterations(uint32_t iterations);
+    void set_solver(Solver solver, uint32_t threads);
 
     // Adds a filled item record; the kind must outlive the world.
     uint32_t add_constraint(const tether_constraint_kind *kind, const void *record,
@@ -85,6 +96,7 @@ private:
     static void host_relax(tether_world *w, const tether_step *s);
     void detect(const tether_step &s);
     void relax(const tether_step &s);
+    void project(ConstraintBatch &b, const ConstraintBatch::Range &r, const tether_step &s);
     void prepare();
     ConstraintBatch &batch_for(const tether_constraint_kind *kind);
 
@@ -101,6 +113,7 @@ private:
     bool groups_changed_ = true;
     uint32_t passes_ = 0;
     uint64_t steps_ = 0;
+    std::unique_ptr<ThreadPool> pool_;
 };
 
 }  // namespace tether

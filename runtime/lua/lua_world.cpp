@@ -17,6 +17,7 @@ struct WorldRecord {
     float gravity[3];
     float dt;
     float iterations;
+    float threads;
 };
 constexpr tether_param world_params[] = {
     {"gravity", TETHER_VEC3, offsetof(WorldRecord, gravity), 0, TETHER_DERIVED, -1e6, 1e6,
@@ -24,6 +25,8 @@ constexpr tether_param world_params[] = {
     {"dt", TETHER_NUMBER, offsetof(WorldRecord, dt), 0, 1.0 / 60, 1e-7, 1, "time step, s"},
     {"iterations", TETHER_NUMBER, offsetof(WorldRecord, iterations), 0, 8, 1, 100000,
      "relaxation passes per step (a whole number)"},
+    {"threads", TETHER_NUMBER, offsetof(WorldRecord, threads), 0, 1, 1, 256,
+     "threads for the coloured solver (a whole number)"},
 };
 
 struct ParticleRecord {
@@ -406,6 +409,15 @@ int new_world(lua_State *L) {
         integrator_name = lua_tostring(L, -1);
     }
     lua_settop(L, 1);
+    Solver solver = Solver::gauss_seidel;
+    if (lua_istable(L, 1) && lua_getfield(L, 1, "solver") != LUA_TNIL) {
+        const char *name = lua_type(L, -1) == LUA_TSTRING ? lua_tostring(L, -1) : "";
+        if (!parse_solver(name, &solver)) {
+            const std::string v = describe_value(L, -1);
+            luaL_error(L, "tether.world: parameter 'solver' = %s: expected %s", v.c_str(), solver_names);
+        }
+    }
+    lua_settop(L, 1);
     std::string error;
     const Kind *kind = catalog->find(integrator_name, &error);
     if (!kind) luaL_error(L, "tether.world: parameter 'integrator': %s", error.c_str());
@@ -416,13 +428,15 @@ int new_world(lua_State *L) {
     WorldRecord r;
     std::vector<std::byte> settings(kind->record_size());
     read_schema(L, 1, {"tether.world",
-                       {{world_params, 3, reinterpret_cast<std::byte *>(&r)},
+                       {{world_params, std::size(world_params), reinterpret_cast<std::byte *>(&r)},
                         {kind->params(), kind->param_count(), settings.data()}},
-                       {"integrator"}});
+                       {"integrator", "solver"}});
     WorldSettings ws;
     if (!std::isnan(r.gravity[0])) std::copy(std::begin(r.gravity), std::end(r.gravity), ws.gravity);
     ws.dt = r.dt;
     ws.iterations = check_whole(L, "tether.world", "iterations", r.iterations);
+    ws.solver = solver;
+    ws.threads = check_whole(L, "tether.world", "threads", r.threads);
     const tether_particles none{};
     run_init(L, "tether.world", kind->init(), none, settings.data());
 

@@ -27,9 +27,9 @@ TEST(ConstraintBatch, PassesProjectAPrefixOrderedByGroupPassCount) {
     const uint32_t groups[] = {0, 1, 2, 1, 0, 0};
     for (uint32_t i = 0; i < 6; ++i) {
         const Item item{i};
-        b.add(&item, groups[i], false);
+        b.add(&item, {}, groups[i], false);
     }
-    b.prepare(passes, true);
+    b.prepare(passes, true, tether::Solver::gauss_seidel, 0);
     // group 1 (5 passes): items 1, 3; group 0 (2): 0, 4, 5; group 2 (1): 2.
     const uint32_t expected[] = {1, 3, 0, 4, 5, 2};
     for (uint32_t slot = 0; slot < 6; ++slot) EXPECT_EQ(tag_at(b, slot), expected[slot]) << slot;
@@ -44,9 +44,9 @@ TEST(ConstraintBatch, InertItemsAreKeptButNeverProjected) {
     tether::ConstraintBatch b(&kind);
     for (uint32_t i = 0; i < 4; ++i) {
         const Item item{i};
-        b.add(&item, 0, i == 1);
+        b.add(&item, {}, 0, i == 1);
     }
-    b.prepare({3}, true);
+    b.prepare({3}, true, tether::Solver::gauss_seidel, 0);
     EXPECT_EQ(b.size(), 4u);
     EXPECT_EQ(b.inert(), 1u);
     EXPECT_EQ(b.active_in_pass(0), 3u);
@@ -59,8 +59,8 @@ TEST(ConstraintBatch, IdsFindTheirRecordAfterReordering) {
     std::vector<uint32_t> ids;
     for (uint32_t i = 0; i < 5; ++i) {
         const Item item{100 + i};
-        ids.push_back(b.add(&item, i % 2, false));
+        ids.push_back(b.add(&item, {}, i % 2, false));
     }
-    b.prepare({1, 4}, true);
+    b.prepare({1, 4}, true, tether::Solver::gauss_seidel, 0);
     for (uint32_t i = 0; i < 5; ++i) EXPECT_EQ(static_cast<Item *>(b.item(ids[i]))->tag, 100 + i);
 }

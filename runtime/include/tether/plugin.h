@@ -51,6 +51,9 @@ typedef struct tether_step {
     uint32_t pass;             /* relaxation pass, 0 .. passes-1; 0 marks a fresh (sub)step */
     uint32_t passes;
     uint64_t step;             /* steps completed before this one */
+    uint32_t independent;      /* 1: the items of this call share no particle, so
+                                  they may be projected in any order (SIMD lanes);
+                                  the host may split such a call across threads */
 } tether_step;
 
 /* ---- Parameters: how the host fills an item record from a scene ------- */

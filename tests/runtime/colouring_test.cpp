@@ -1,0 +1,102 @@
+// The coloured solver's partition: within a colour no two items share a
+// particle, every item is in exactly one colour, and a grid cloth gets two
+// colours per stick direction, each a run of consecutive particles.
+#include "core/colouring.h"
+#include "core/constraint_batch.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+#include <set>
+
+namespace {
+
+// The reference cloth's sticks: right, lower and diagonal neighbours.
+std::vector<uint32_t> grid_sticks(uint32_t n) {
+    std::vector<uint32_t> p;
+    for (uint32_t j = 0; j < n; ++j)
+        for (uint32_t i = 0; i < n; ++i) {
+            const uint32_t a = j * n + i;
+            if (i + 1 < n) p.insert(p.end(), {a, a + 1});
+            if (j + 1 < n) p.insert(p.end(), {a, a + n});
+            if (i + 1 < n && j + 1 < n) p.insert(p.end(), {a, a + n + 1});
+        }
+    return p;
+}
+
+void expect_partition(const tether::Colouring &c, const std::vector<uint32_t> &p, uint32_t per_item) {
+    const uint32_t items = uint32_t(p.size() / per_item);
+    ASSERT_EQ(c.order.size(), items);
+    std::vector<int> seen(items, 0);
+    for (uint32_t colour = 0; colour < c.colours(); ++colour) {
+        std::set<uint32_t> touched;
+        for (uint32_t k = c.begin[colour]; k < c.begin[colour + 1]; ++k) {
+            const uint32_t item = c.order[k];
+            ++seen[item];
+            for (uint32_t q = 0; q < per_item; ++q)
+                EXPECT_TRUE(touched.insert(p[item * per_item + q]).second)
+                    << "colour " << colour << " has particle " << p[item * per_item + q] << " twice";
+        }
+    }
+    for (uint32_t i = 0; i < items; ++i) EXPECT_EQ(seen[i], 1) << "item " << i;
+}
+
+}  // namespace
+
+TEST(Colouring, GridClothGetsTwoColoursPerDirectionInRuns) {
+    const uint32_t n = 32;
+    const std::vector<uint32_t> p = grid_sticks(n);
+    const tether::Colouring c = tether::colour_items(p, 2, n * n);
+    expect_partition(c, p, 2);
+    EXPECT_EQ(c.colours(), 6u);
+    // Vertical and diagonal colours are runs of consecutive first particles.
+    uint32_t unit_steps = 0, steps = 0;
+    for (uint32_t colour = 0; colour < c.colours(); ++colour)
+        for (uint32_t k = c.begin[colour] + 1; k < c.begin[colour + 1]; ++k, ++steps)
+            unit_steps += p[c.order[k] * 2] == p[c.order[k - 1] * 2] + 1;
+    EXPECT_GT(double(unit_steps) / steps, 0.6);
+}
+
+TEST(Colouring, RandomTrianglesArePartitioned) {
+    std::mt19937 rng(7);
+    std::uniform_int_distribution<uint32_t> pick(0, 199);
+    std::vector<uint32_t> p;
+    for (int i = 0; i < 3000; ++i) {
+        uint32_t a = pick(rng), b = pick(rng), c = pick(rng);
+        while (b == a) b = pick(rng);
+        while (c == a || c == b) c = pick(rng);
+        p.insert(p.end(), {a, b, c});
+    }
+    const tether::Colouring c = tether::colour_items(p, 3, 200);
+    expect_partition(c, p, 3);
+    EXPECT_GT(c.colours(), 64u);  // dense enough to need a second word of colours
+}
+
+TEST(Colouring, BatchRangesAreIndependentAndCoverEveryActiveItem) {
+    struct Item {
+        uint32_t a, b;
+    };
+    constexpr tether_param params[] = {{"a", TETHER_PARTICLE, 0, 0, 0, 0, 0, ""},
+                                       {"b", TETHER_PARTICLE, 4, 0, 0, 0, 0, ""}};
+    const tether_constraint_kind kind = {sizeof(tether_constraint_kind), "pair", "", sizeof(Item), params, 2};
+    tether::ConstraintBatch batch(&kind);
+    const std::vector<uint32_t> p = grid_sticks(16);
+    for (size_t i = 0; i < p.size(); i += 2) {
+        const Item item{p[i], p[i + 1]};
+        batch.add(&item, {p[i], p[i + 1]}, i % 3 == 0 ? 1 : 0, false);
+    }
+    batch.prepare({2, 4}, true, tether::Solver::coloured, 256);
+    uint32_t covered = 0;
+    for (const auto &r : batch.ranges()) {
+        EXPECT_TRUE(r.independent);
+        std::set<uint32_t> touched;
+        for (uint32_t s = r.begin; s < r.end; ++s) {
+            const Item &item = *reinterpret_cast<const Item *>(batch.slot(s));
+            EXPECT_TRUE(touched.insert(item.a).second);
+            EXPECT_TRUE(touched.insert(item.b).second);
+        }
+        covered += r.end - r.begin;
+    }
+    EXPECT_EQ(covered, p.size() / 2);
+    EXPECT_EQ(batch.active_in_pass(3), uint32_t((p.size() / 2 + 2) / 3));  // group 1's items
+}
