@@ -1,5 +1,6 @@
 // stick: keeps two particles at a fixed distance — Jakobsen's stick
-// constraint, mass-weighted, with the optional square-root approximation.
+// constraint, mass-weighted, with the optional square-root approximation,
+// and optionally compliant (XPBD: stiffness independent of iterations and dt).
 #include <tether/plugin.h>
 
 #include <algorithm>
@@ -8,15 +9,26 @@
 #include <cstdio>
 #include <iterator>
 
+#if defined(__AVX2__)
+#include <immintrin.h>
+#endif
+
 namespace {
 
+// The first 16 bytes are what the hot loop reads, so eight sticks' worth is
+// eight 16-byte loads and a transpose; the rest is parameters and the state
+// of the rare compliant sticks.
 struct Stick {
-    uint32_t a, b;    // the two particles
-    float rest;       // rest length r
-    uint32_t approx;  // 1: replace |δ| by its Taylor step around r
-    // Filled by init(), so project() reads no masses and divides once:
-    float rest_sq;    // r²
-    float wa, wb;     // w_a/(w_a+w_b), w_b/(w_a+w_b); 0 when both are immovable
+    uint32_t a, b;      // the two particles
+    float rest_sq;      // r², negated (sign bit set) for the exact projection
+    float wa;           // w_a/(w_a+w_b); −1 marks a stick for the scalar path:
+                        // compliant, or both ends immovable
+    float rest;         // rest length r (parameter)
+    uint32_t approx;    // 1: replace |δ| by its Taylor step around r (parameter)
+    float compliance;   // m/N; 0 = rigid (parameter)
+    float weight_a, weight_b;  // the true mass weights w/(w_a+w_b), 0 when both immovable
+    float inv_mass_sum; // w_a + w_b, for the compliant step
+    float lambda;       // the compliant step's accumulated multiplier, reset each (sub)step
 };
 
 // Below this |δ|² (|δ| ≈ 1e-15) the direction a→b is rounding noise; such a
@@ -25,7 +37,9 @@ constexpr float kCoincidentSq = 1e-30f;
 
 // One expression for |δ|² in init() and project(), built without FMA
 // contraction (CMakeLists.txt), so a derived rest length reproduces the very
-// same float and the first projection is an exact no-op.
+// same float and the first projection is an exact no-op. The SIMD path below
+// uses the same operations in the same order, so both give identical bits:
+// results do not depend on how a call is split between them or over threads.
 inline float length_sq(float dx, float dy, float dz) { return dx * dx + dy * dy + dz * dz; }
 
 inline float distance_sq(const tether_particles *p, uint32_t a, uint32_t b) {
@@ -36,58 +50,156 @@ int init(const tether_particles *p, void *item, char *err, size_t err_size) noex
     Stick &c = *static_cast<Stick *>(item);
     if (c.a >= p->count || c.b >= p->count) {
         std::snprintf(err, err_size, "stick: particle %u out of range (%u particles)",
-                      std::max(c.a, c.b), p->count);
+                      std::max(c.a, c.b) + 1, p->count);
         return 1;
     }
     if (c.a == c.b) {
-        std::snprintf(err, err_size, "stick: a and b are the same particle (%u)", c.a);
+        std::snprintf(err, err_size, "stick: a and b are the same particle (#%u)", c.a + 1);
         return 1;
     }
-    const float d2 = distance_sq(p, c.a, c.b);
+    float rest_sq;
     if (std::isnan(c.rest)) {
-        c.rest = std::sqrt(d2);
-        c.rest_sq = d2;  // not rest·rest, which may round differently: see length_sq
+        rest_sq = distance_sq(p, c.a, c.b);
+        c.rest = std::sqrt(rest_sq);  // r² stays |δ|², not r·r, which may round differently
     } else {
-        c.rest_sq = c.rest * c.rest;
+        rest_sq = c.rest * c.rest;
     }
-    if (!std::isfinite(c.rest_sq)) {
+    if (!std::isfinite(rest_sq)) {
         std::snprintf(err, err_size, "stick: rest length %g too large (its square overflows float)",
                       double(c.rest));
         return 1;
     }
+    c.rest_sq = c.approx ? rest_sq : -rest_sq;
     const float wa = p->inv_mass[c.a], wb = p->inv_mass[c.b], w = wa + wb;
-    c.wa = w > 0 ? wa / w : 0.0f;
-    c.wb = w > 0 ? wb / w : 0.0f;
+    c.inv_mass_sum = w;
+    c.weight_a = w > 0 ? wa / w : 0.0f;
+    c.weight_b = w > 0 ? 1.0f - c.weight_a : 0.0f;  // as the SIMD path derives it
+    c.wa = (w > 0 && c.compliance == 0) ? c.weight_a : -1.0f;
+    c.lambda = 0;
     return 0;
 }
 
-// Gauss–Seidel: each stick sees the positions its predecessors left. With
-// δ = x_b − x_a and s = 1 − r/|δ|, moving a by wa·s·δ and b by −wb·s·δ makes
-// |δ'| = (1 − s)|δ| = r: a stretched stick (s > 0) shortens, a compressed one
-// (s < 0) lengthens, and Σ m·x is kept because m_a·wa = m_b·wb.
-void project(tether_particles *p, void *items, uint32_t count, const tether_step *) noexcept {
+// The correction factor s: δ' = (1 − s)·δ has length r. Exact: s = 1 − √(r²/δ·δ).
+// Approximate (|δ| ≈ (r² + δ·δ)/(2r)): s = (δ·δ − r²)/(δ·δ + r²), which is
+// 1 − 2r²/(δ·δ + r²) without cancelling 1 − (≈1), and exactly 0 at rest.
+inline float factor(float d2, float rest_sq_signed) {
+    float s;
+    if (std::signbit(rest_sq_signed)) s = 1.0f - std::sqrt(-rest_sq_signed / d2);
+    else s = (d2 - rest_sq_signed) / (d2 + rest_sq_signed);
+    return d2 > kCoincidentSq ? s : 0.0f;  // coincident: r²/0 or 0/0 selected away
+}
+
+// XPBD (Macklin et al. 2016): C = |δ| − r, Δλ = (−C − α̃λ)/(w_a + w_b + α̃),
+// α̃ = compliance/dt²; x_a moves by −w_a·∇C·Δλ... along δ/|δ|.
+inline void project_compliant(tether_particles *p, Stick &c, const tether_step *s) {
+    float *x = p->x, *y = p->y, *z = p->z;
+    if (s->pass == 0) c.lambda = 0;
+    const float dx = x[c.b] - x[c.a], dy = y[c.b] - y[c.a], dz = z[c.b] - z[c.a];
+    const float d2 = length_sq(dx, dy, dz);
+    if (!(d2 > kCoincidentSq) || c.inv_mass_sum == 0) return;
+    const float len = std::sqrt(d2);
+    const float alpha = c.compliance / (s->dt * s->dt);
+    const float dlambda = (-(len - c.rest) - alpha * c.lambda) / (c.inv_mass_sum + alpha);
+    c.lambda += dlambda;
+    const float k = -dlambda / len;  // per unit δ
+    const float ka = p->inv_mass[c.a] * k, kb = p->inv_mass[c.b] * k;
+    x[c.a] += ka * dx, y[c.a] += ka * dy, z[c.a] += ka * dz;
+    x[c.b] -= kb * dx, y[c.b] -= kb * dy, z[c.b] -= kb * dz;
+}
+
+// With δ = x_b − x_a, moving a by wa·s·δ and b by −wb·s·δ makes |δ'| = r: a
+// stretched stick (s > 0) shortens, a compressed one (s < 0) lengthens, and
+// Σ m·x is kept because m_a·wa = m_b·wb.
+inline void project_one(tether_particles *p, Stick &c, const tether_step *s) {
+    if (c.wa < 0) return project_compliant(p, c, s);
     float *__restrict x = p->x;
     float *__restrict y = p->y;
     float *__restrict z = p->z;
-    const Stick *__restrict sticks = static_cast<const Stick *>(items);
-    for (uint32_t i = 0; i < count; ++i) {
-        const Stick &c = sticks[i];
-        const float dx = x[c.b] - x[c.a], dy = y[c.b] - y[c.a], dz = z[c.b] - z[c.a];
-        const float d2 = length_sq(dx, dy, dz);
-        // |δ| ≈ (r² + δ·δ)/(2r) turns s into 1 − 2r²/(δ·δ + r²), written here as
-        // (δ·δ − r²)/(δ·δ + r²): the same value, without cancelling 1 − (≈1), and
-        // exactly 0 at rest. For r = 0 both forms give s = 1, as the exact step does.
-        float s = c.approx ? (d2 - c.rest_sq) / (d2 + c.rest_sq) : 1.0f - c.rest / std::sqrt(d2);
-        // Coincident particles made s inf or NaN (r/0, 0/0); select it away.
-        s = d2 > kCoincidentSq ? s : 0.0f;
-        const float sa = c.wa * s, sb = c.wb * s;
-        x[c.a] += sa * dx;
-        y[c.a] += sa * dy;
-        z[c.a] += sa * dz;
-        x[c.b] -= sb * dx;
-        y[c.b] -= sb * dy;
-        z[c.b] -= sb * dz;
+    const float dx = x[c.b] - x[c.a], dy = y[c.b] - y[c.a], dz = z[c.b] - z[c.a];
+    const float f = factor(length_sq(dx, dy, dz), c.rest_sq);
+    const float sa = c.wa * f, sb = (1.0f - c.wa) * f;
+    x[c.a] += sa * dx, y[c.a] += sa * dy, z[c.a] += sa * dz;
+    x[c.b] -= sb * dx, y[c.b] -= sb * dy, z[c.b] -= sb * dz;
+}
+
+#if defined(__AVX2__)
+// Eight independent sticks at once. Where their ends are runs of consecutive
+// particles (a grid's vertical and diagonal sticks, coloured), positions are
+// plain vector loads and stores; otherwise lanes are gathered and scattered.
+// Returns false (nothing done) when a stick of the eight needs the scalar path.
+inline bool project_eight(tether_particles *p, Stick *c) {
+    // Transpose the eight 16-byte heads into a, b, r², wa vectors.
+    __m128 h[8];
+    for (int k = 0; k < 8; ++k) h[k] = _mm_loadu_ps(reinterpret_cast<const float *>(c + k));
+    const __m256 q0 = _mm256_set_m128(h[4], h[0]), q1 = _mm256_set_m128(h[5], h[1]);
+    const __m256 q2 = _mm256_set_m128(h[6], h[2]), q3 = _mm256_set_m128(h[7], h[3]);
+    const __m256 t0 = _mm256_unpacklo_ps(q0, q1), t1 = _mm256_unpackhi_ps(q0, q1);
+    const __m256 t2 = _mm256_unpacklo_ps(q2, q3), t3 = _mm256_unpackhi_ps(q2, q3);
+    const __m256i ia = _mm256_castps_si256(_mm256_shuffle_ps(t0, t2, 0x44));
+    const __m256i ib = _mm256_castps_si256(_mm256_shuffle_ps(t0, t2, 0xEE));
+    const __m256 rest_sq = _mm256_shuffle_ps(t1, t3, 0x44);
+    const __m256 wa = _mm256_shuffle_ps(t1, t3, 0xEE);
+    if (_mm256_movemask_ps(wa)) return false;  // a negative wa: scalar path
+
+    const __m256i lanes = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+    const uint32_t a0 = c[0].a, b0 = c[0].b;
+    const __m256i run_a = _mm256_add_epi32(_mm256_set1_epi32(int(a0)), lanes);
+    const __m256i run_b = _mm256_add_epi32(_mm256_set1_epi32(int(b0)), lanes);
+    const bool runs = _mm256_movemask_epi8(_mm256_and_si256(_mm256_cmpeq_epi32(ia, run_a),
+                                                            _mm256_cmpeq_epi32(ib, run_b))) == -1;
+    float *x = p->x, *y = p->y, *z = p->z;
+    __m256 xa, ya, za, xb, yb, zb;
+    if (runs) {
+        xa = _mm256_loadu_ps(x + a0), ya = _mm256_loadu_ps(y + a0), za = _mm256_loadu_ps(z + a0);
+        xb = _mm256_loadu_ps(x + b0), yb = _mm256_loadu_ps(y + b0), zb = _mm256_loadu_ps(z + b0);
+    } else {
+        xa = _mm256_i32gather_ps(x, ia, 4), ya = _mm256_i32gather_ps(y, ia, 4), za = _mm256_i32gather_ps(z, ia, 4);
+        xb = _mm256_i32gather_ps(x, ib, 4), yb = _mm256_i32gather_ps(y, ib, 4), zb = _mm256_i32gather_ps(z, ib, 4);
     }
+    const __m256 dx = _mm256_sub_ps(xb, xa), dy = _mm256_sub_ps(yb, ya), dz = _mm256_sub_ps(zb, za);
+    const __m256 d2 = _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(dx, dx), _mm256_mul_ps(dy, dy)),
+                                    _mm256_mul_ps(dz, dz));
+    const __m256 sign = _mm256_set1_ps(-0.0f);
+    const __m256 r2 = _mm256_andnot_ps(sign, rest_sq);
+    const __m256 approx = _mm256_div_ps(_mm256_sub_ps(d2, r2), _mm256_add_ps(d2, r2));
+    __m256 f = approx;
+    if (const int exact_lanes = _mm256_movemask_ps(rest_sq)) {
+        const __m256 exact = _mm256_sub_ps(_mm256_set1_ps(1.0f), _mm256_sqrt_ps(_mm256_div_ps(r2, d2)));
+        f = exact_lanes == 0xFF ? exact : _mm256_blendv_ps(approx, exact, rest_sq);
+    }
+    f = _mm256_and_ps(f, _mm256_cmp_ps(d2, _mm256_set1_ps(kCoincidentSq), _CMP_GT_OQ));
+    const __m256 sa = _mm256_mul_ps(wa, f);
+    const __m256 sb = _mm256_mul_ps(_mm256_sub_ps(_mm256_set1_ps(1.0f), wa), f);
+    xa = _mm256_add_ps(xa, _mm256_mul_ps(sa, dx)), ya = _mm256_add_ps(ya, _mm256_mul_ps(sa, dy));
+    za = _mm256_add_ps(za, _mm256_mul_ps(sa, dz));
+    xb = _mm256_sub_ps(xb, _mm256_mul_ps(sb, dx)), yb = _mm256_sub_ps(yb, _mm256_mul_ps(sb, dy));
+    zb = _mm256_sub_ps(zb, _mm256_mul_ps(sb, dz));
+    if (runs) {
+        _mm256_storeu_ps(x + a0, xa), _mm256_storeu_ps(y + a0, ya), _mm256_storeu_ps(z + a0, za);
+        _mm256_storeu_ps(x + b0, xb), _mm256_storeu_ps(y + b0, yb), _mm256_storeu_ps(z + b0, zb);
+    } else {
+        alignas(32) float v[6][8];
+        _mm256_store_ps(v[0], xa), _mm256_store_ps(v[1], ya), _mm256_store_ps(v[2], za);
+        _mm256_store_ps(v[3], xb), _mm256_store_ps(v[4], yb), _mm256_store_ps(v[5], zb);
+        for (int k = 0; k < 8; ++k) {
+            x[c[k].a] = v[0][k], y[c[k].a] = v[1][k], z[c[k].a] = v[2][k];
+            x[c[k].b] = v[3][k], y[c[k].b] = v[4][k], z[c[k].b] = v[5][k];
+        }
+    }
+    return true;
+}
+#endif
+
+void project(tether_particles *p, void *items, uint32_t count, const tether_step *s) noexcept {
+    Stick *sticks = static_cast<Stick *>(items);
+    uint32_t i = 0;
+#if defined(__AVX2__)
+    if (s->independent)
+        for (; i + 8 <= count; i += 8)
+            if (!project_eight(p, sticks + i))
+                for (uint32_t k = i; k < i + 8; ++k) project_one(p, sticks[k], s);
+#endif
+    for (; i < count; ++i) project_one(p, sticks[i], s);  // Gauss–Seidel: each sees its predecessors
 }
 
 void residual(const tether_particles *p, const void *items, uint32_t count, double *sum_sq,
@@ -113,6 +225,8 @@ constexpr tether_param kParams[] = {
      "rest length; default: the particles' distance when the stick is added"},
     {"approx", TETHER_BOOL, offsetof(Stick, approx), 0, 0, 0, 1,
      "use the square-root approximation (one division, no square root)"},
+    {"compliance", TETHER_NUMBER, offsetof(Stick, compliance), 0, 0, 0, 1e10,
+     "inverse stiffness, m/N (XPBD); 0 = rigid. A compliant stick uses the exact length"},
 };
 
 constexpr tether_constraint_kind kStick = {

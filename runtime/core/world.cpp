@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace tether {
 
@@ -189,6 +190,18 @@ void World::project(ConstraintBatch &b, const ConstraintBatch::Range &r, const t
     } else {
         b.kind()->project(&view_, b.slot(r.begin), n, &s);
     }
+}
+
+uint64_t World::state_hash() const {
+    uint64_t h = 14695981039346656037ull;
+    for (const std::vector<float> *field : {&particles_.x, &particles_.y, &particles_.z, &particles_.px,
+                                            &particles_.py, &particles_.pz})
+        for (const float f : *field) {
+            uint32_t bits;
+            std::memcpy(&bits, &f, 4);
+            for (int k = 0; k < 4; ++k) h = (h ^ ((bits >> (8 * k)) & 0xFF)) * 1099511628211ull;
+        }
+    return h;
 }
 
 Stats World::stats() {

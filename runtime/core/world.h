@@ -90,6 +90,10 @@ public:
 
     Stats stats();
 
+    // FNV-1a over the bits of every position and previous position: equal
+    // hashes mean bit-identical states.
+    uint64_t state_hash() const;
+
 private:
     static const tether_host host_calls_;
     static void host_detect(tether_world *w, const tether_step *s);

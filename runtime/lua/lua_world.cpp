@@ -302,6 +302,13 @@ int w_stats(lua_State *L) {
     return 1;
 }
 
+int w_state_hash(lua_State *L) {
+    char hex[17];
+    std::snprintf(hex, sizeof hex, "%016llx", (unsigned long long)check_world(L, 1).world->state_hash());
+    lua_pushstring(L, hex);
+    return 1;
+}
+
 int particle_tostring(lua_State *L) {
     auto *h = static_cast<ParticleHandle *>(luaL_checkudata(L, 1, particle_type));
     lua_pushfstring(L, "tether.particle#%d (world %d)", int(h->index + 1), int(h->world));
@@ -337,7 +344,7 @@ constexpr luaL_Reg world_methods[] = {
     {"particle", w_particle}, {"group", w_group},   {"add", w_add},       {"stick", w_stick}, {"set", w_set},
     {"step", w_step},         {"pos", w_pos},       {"set_pos", w_set_pos}, {"vel", w_vel},
     {"set_vel", w_set_vel},   {"mass", w_mass},     {"count", w_count},   {"particle_at", w_particle_at},
-    {"stats", w_stats},       {nullptr, nullptr}};
+    {"stats", w_stats},       {"state_hash", w_state_hash}, {nullptr, nullptr}};
 
 }  // namespace
 

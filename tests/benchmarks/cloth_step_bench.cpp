@@ -2,7 +2,8 @@
 // scripts/cloth.lua` takes it (the scene built by Lua, plugins loaded by the
 // catalog), against the plain hand-written loop of the same algorithm
 // (bench/reference_cloth_loop) in the same process. The ratio of the two is
-// the runtime's overhead.
+// the runtime's overhead; the coloured solver (SIMD, then two threads) is
+// measured on the same scene.
 #include "bench/reference_cloth_loop.h"
 #include "lua/lua_host.h"
 
@@ -18,7 +19,7 @@ void PlainLoop(benchmark::State &state) {
     state.counters["s_per_projection"] = benchmark::Counter(
         double(state.iterations()) * kIterations * cloth.sticks(), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
-BENCHMARK(PlainLoop)->Unit(benchmark::kMillisecond);
+BENCHMARK(PlainLoop)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void TetherRun(benchmark::State &state) {
     tether::PluginCatalog catalog({BUILTIN_PLUGIN_DIR});
@@ -29,11 +30,14 @@ void TetherRun(benchmark::State &state) {
         state.SkipWithError(error.c_str());
         return;
     }
+    world->set_solver(state.range(0) ? tether::Solver::coloured : tether::Solver::gauss_seidel,
+                      uint32_t(state.range(1)));
     for (auto _ : state) world->step();
     const double sticks = world->stats().constraints["stick"];
     state.counters["s_per_projection"] = benchmark::Counter(
         double(state.iterations()) * kIterations * sticks, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
-BENCHMARK(TetherRun)->Unit(benchmark::kMillisecond);
+// Arguments: coloured solver (0/1), threads.
+BENCHMARK(TetherRun)->Args({0, 1})->Args({1, 1})->Args({1, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
