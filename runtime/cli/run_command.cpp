@@ -19,7 +19,15 @@ struct RunOptions {
     long long steps = 600;
     bool json = false;
     lua::Args set;
+    lua::Args world;
 };
+
+bool take_pair(const std::string &v, lua::Args *into, std::string *why) {
+    const size_t eq = v.find('=');
+    if (eq == std::string::npos || eq == 0) return *why = "expected key=value", false;
+    (*into)[v.substr(0, eq)] = v.substr(eq + 1);
+    return true;
+}
 
 std::vector<Option> run_options(RunOptions *o) {
     return {
@@ -28,12 +36,10 @@ std::vector<Option> run_options(RunOptions *o) {
              return parse_whole(v, 0, 1LL << 40, &o->steps) || (*why = "expected a whole number >= 0", false);
          }},
         {"--set", "KEY=VALUE", "tether.args.KEY = VALUE for the scene (numbers converted); repeatable",
-         [o](const std::string &v, std::string *why) {
-             const size_t eq = v.find('=');
-             if (eq == std::string::npos || eq == 0) return *why = "expected key=value", false;
-             o->set[v.substr(0, eq)] = v.substr(eq + 1);
-             return true;
-         }},
+         [o](const std::string &v, std::string *why) { return take_pair(v, &o->set, why); }},
+        {"--world", "KEY=VALUE", "a tether.world{...} setting for every world the scene makes, over its own "
+                                 "(integrator=xpbd, substeps=8, iterations=4, ...); repeatable",
+         [o](const std::string &v, std::string *why) { return take_pair(v, &o->world, why); }},
         {"--solver", "NAME", "override the scene's solver: gauss_seidel or coloured",
          [o](const std::string &v, std::string *why) {
              Solver s;
@@ -109,6 +115,7 @@ int run_command(const Arguments &args) {
     }
     PluginCatalog catalog(PluginCatalog::default_directories());
     lua::LuaHost host(catalog, o.set);
+    host.set_world_overrides(o.world);
     World *world = host.run_scene(o.scene, &error);
     if (!world) {
         std::cerr << "tether run: " << error << "\n";

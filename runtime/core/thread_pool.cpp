@@ -10,7 +10,7 @@
 namespace tether {
 
 namespace {
-constexpr int kSpins = 20000;  // about the length of one short job
+constexpr int kSpins = 2000;  // tens of microseconds: the gap between two ranges of a pass
 }
 
 ThreadPool::ThreadPool(uint32_t threads) {

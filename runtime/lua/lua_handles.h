@@ -15,6 +15,8 @@ inline constexpr const char *world_type = "tether.world";
 inline constexpr const char *particle_type = "tether.particle";
 inline constexpr const char *group_type = "tether.group";
 inline constexpr const char *item_type = "tether.item";
+// Registry table of world settings that override every tether.world{...}.
+inline constexpr const char *world_overrides_key = "tether.world_overrides";
 
 struct LuaWorld {
     std::unique_ptr<World> world;

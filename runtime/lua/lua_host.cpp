@@ -108,6 +108,12 @@ LuaHost::LuaHost(PluginCatalog &catalog, const Args &args) : L_(luaL_newstate())
 
 LuaHost::~LuaHost() { lua_close(L_); }
 
+void LuaHost::set_world_overrides(const Args &overrides) {
+    if (overrides.empty()) return;
+    push_args(L_, overrides);
+    lua_setfield(L_, LUA_REGISTRYINDEX, world_overrides_key);
+}
+
 World *LuaHost::run_scene(const std::string &path, std::string *error) {
     lua_pushcfunction(L_, [](lua_State *L) {
         push_scene_world(L, lua_tostring(L, 1));

@@ -22,6 +22,10 @@ public:
 
     lua_State *state() { return L_; }
 
+    // Settings applied to every world the scenes create, over their own
+    // (values converted like Args).
+    void set_world_overrides(const Args &overrides);
+
     // Runs a scene file; returns the world it returned, else the last one it
     // created; nullptr with *error set (file, line and message) on failure.
     // The world lives as long as this host.

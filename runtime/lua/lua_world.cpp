@@ -407,6 +407,21 @@ void register_world_types(lua_State *L) {
 int new_world(lua_State *L) {
     auto *catalog = static_cast<PluginCatalog *>(lua_touserdata(L, lua_upvalueindex(1)));
     lua_settop(L, 1);
+    // `tether run --world key=value` settings win over the scene's own.
+    if (lua_getfield(L, LUA_REGISTRYINDEX, world_overrides_key) == LUA_TTABLE) {
+        lua_newtable(L);
+        for (const int from : {1, 2}) {
+            if (!lua_istable(L, from)) continue;
+            lua_pushnil(L);
+            while (lua_next(L, from)) {
+                lua_pushvalue(L, -2);
+                lua_insert(L, -2);
+                lua_settable(L, 3);
+            }
+        }
+        lua_replace(L, 1);
+    }
+    lua_settop(L, 1);
     std::string integrator_name = "verlet";
     if (lua_istable(L, 1) && lua_getfield(L, 1, "integrator") != LUA_TNIL) {
         if (lua_type(L, -1) != LUA_TSTRING) {

@@ -1,0 +1,1 @@
+tether_add_plugin(xpbd KINDS xpbd SOURCES xpbd.cpp)
