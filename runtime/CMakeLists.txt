@@ -14,12 +14,15 @@ add_library(tether_runtime STATIC
   lua/lua_world.cpp
   lua/lua_host.cpp
   bench/reference_cloth_loop.cpp
+  bench/pareto.cpp
+  bench/problem_run.cpp
+  bench/baseline.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/scene_test_source.cpp)
 target_include_directories(tether_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)
 target_link_libraries(tether_runtime PUBLIC Tether::plugin_api PkgConfig::LUA Threads::Threads ${CMAKE_DL_LIBS})
 
-add_executable(tether cli/main.cpp cli/options.cpp cli/run_command.cpp cli/test_command.cpp cli/plugins_command.cpp)
+add_executable(tether cli/main.cpp cli/options.cpp bench/bench_command.cpp cli/run_command.cpp cli/test_command.cpp cli/plugins_command.cpp)
 target_link_libraries(tether PRIVATE tether_runtime)
 # Plugins are opened at run time, so building `tether` builds them too.
 add_dependencies(tether verlet xpbd stick pin box_world plane)

@@ -6,6 +6,7 @@
 --   tether run scripts/cloth.lua --set n=128 --set iterations=8
 local n = tether.args.n or 32
 local iterations = tether.args.iterations or 8
+local approx = { approx = tether.args.approx ~= false }  -- --set approx=false: exact projection
 local h = 1 / (n - 1)
 
 local w = tether.world { gravity = { 0, -9.81, 0 }, dt = 1 / 60, iterations = iterations }
@@ -18,7 +19,6 @@ for j = 0, n - 1 do
   end
 end
 
-local approx = { approx = true }
 for j = 0, n - 1 do
   for i = 0, n - 1 do
     local a = p[j * n + i]

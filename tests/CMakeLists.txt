@@ -5,5 +5,6 @@ include(GoogleTest)
 add_subdirectory(plugins)
 add_subdirectory(runtime)
 add_subdirectory(benchmarks)
+add_subdirectory(bench)
 
 tether_add_scene_tests(${CMAKE_CURRENT_SOURCE_DIR}/scenes)

@@ -16,13 +16,13 @@ namespace {
 
 struct Settings {
     float substeps;
-    float iterations;  // relaxation passes per substep
+    float passes;      // relaxation passes per substep
     float damping;     // fraction of the velocity removed per whole step
 };
 
 int init(const tether_particles *, void *item, char *err, size_t err_size) noexcept {
     const Settings &s = *static_cast<const Settings *>(item);
-    for (const auto &[name, v] : {std::pair{"substeps", s.substeps}, std::pair{"iterations", s.iterations}})
+    for (const auto &[name, v] : {std::pair{"substeps", s.substeps}, std::pair{"passes", s.passes}})
         if (v != std::floor(v)) {
             std::snprintf(err, err_size, "xpbd: %s = %g: must be a whole number", name, double(v));
             return 1;
@@ -46,7 +46,7 @@ void step(const tether_host *host, tether_world *w, tether_particles *p, const v
     const uint32_t n = uint32_t(set.substeps);
     tether_step sub = *s;
     sub.dt = s->dt / float(n);
-    sub.passes = uint32_t(set.iterations);
+    sub.passes = uint32_t(set.passes);
     const float keep = std::pow(1.0f - set.damping, 1.0f / float(n));
     rescale_previous(p, 1.0f / float(n));
     for (uint32_t k = 0; k < n; ++k) {
@@ -60,8 +60,8 @@ void step(const tether_host *host, tether_world *w, tether_particles *p, const v
 constexpr tether_param kParams[] = {
     {"substeps", TETHER_NUMBER, offsetof(Settings, substeps), 0, 8, 1, 10000,
      "substeps per step, each with its own detection and relaxation (a whole number)"},
-    {"iterations", TETHER_NUMBER, offsetof(Settings, iterations), 0, 1, 1, 10000,
-     "relaxation passes per substep (a whole number); overrides the world's iterations"},
+    {"passes", TETHER_NUMBER, offsetof(Settings, passes), 0, 1, 1, 10000,
+     "relaxation passes per substep (a whole number), in place of the world's iterations"},
     {"damping", TETHER_NUMBER, offsetof(Settings, damping), 0, 0, 0, 1,
      "fraction of the velocity removed per step, spread over its substeps"},
 };

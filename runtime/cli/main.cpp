@@ -11,6 +11,8 @@ static const char *usage =
     "        build the scene's world and step it N times (default 600)\n"
     "  test [PATH...]\n"
     "        run scene tests (*_test.lua files, directories searched); ends with 'N passed, N failed'\n"
+    "  bench [--quick] [--only NAME]... [--out DIR] [--shard I/N]\n"
+    "        run the benchmark problems (scripts/bench): time against error, Pareto fronts, CSV/JSON\n"
     "  plugins\n"
     "        list the plugins found, their kinds and parameter schemas\n"
     "\n"
@@ -27,6 +29,7 @@ int main(int argc, char **argv) {
     if (command == "run") return tether::cli::run_command(args);
     if (command == "test") return tether::cli::test_command(args);
     if (command == "plugins") return tether::cli::plugins_command(args);
+    if (command == "bench") return tether::cli::bench_command(args);
     std::fprintf(stderr, "tether: unknown command '%s'\n\n%s", argv[1], usage);
     return 2;
 }

@@ -81,7 +81,8 @@ void ConstraintBatch::prepare(const std::vector<uint32_t> &group_passes, bool gr
             for (uint32_t k = 0; k < c.order.size(); ++k) whole[begin + k] = begin + c.order[k];
             reorder(whole);
             for (uint32_t colour = 0; colour < c.colours(); ++colour)
-                ranges_.push_back({begin + c.begin[colour], begin + c.begin[colour + 1], passes, true});
+                ranges_.push_back({begin + c.begin[colour], begin + c.begin[colour + 1], passes,
+                                   solver == Solver::coloured});
             colours_ = std::max(colours_, c.colours());
         }
         begin = end;

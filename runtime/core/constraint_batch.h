@@ -17,7 +17,10 @@
 
 namespace tether {
 
-enum class Solver { gauss_seidel, coloured };
+// gauss_seidel: build order. coloured: colour by colour, each colour's items
+// independent (SIMD, threads). coloured_scalar: the coloured order projected
+// as plain Gauss–Seidel calls, to measure what SIMD and threads add.
+enum class Solver { gauss_seidel, coloured, coloured_scalar };
 
 class ConstraintBatch {
 public:

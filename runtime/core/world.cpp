@@ -9,10 +9,13 @@ namespace tether {
 bool parse_solver(const std::string &name, Solver *out) {
     if (name == "gauss_seidel") return *out = Solver::gauss_seidel, true;
     if (name == "coloured") return *out = Solver::coloured, true;
+    if (name == "coloured_scalar") return *out = Solver::coloured_scalar, true;
     return false;
 }
 
-const char *solver_name(Solver s) { return s == Solver::coloured ? "coloured" : "gauss_seidel"; }
+const char *solver_name(Solver s) {
+    return s == Solver::coloured ? "coloured" : s == Solver::coloured_scalar ? "coloured_scalar" : "gauss_seidel";
+}
 
 World::World(const tether_integrator_kind *integrator, std::vector<std::byte> integrator_settings,
              const WorldSettings &settings)

@@ -35,10 +35,10 @@ struct WorldSettings {
     uint32_t threads = 1;     // used by the coloured solver
 };
 
-// "gauss_seidel" or "coloured"; false for anything else.
+// A solver by name (see solver_names); false for anything else.
 bool parse_solver(const std::string &name, Solver *out);
 const char *solver_name(Solver s);
-inline constexpr const char *solver_names = "\"gauss_seidel\" or \"coloured\"";
+inline constexpr const char *solver_names = "\"gauss_seidel\", \"coloured\" or \"coloured_scalar\"";
 
 struct Stats {
     uint64_t steps = 0;
@@ -65,6 +65,7 @@ public:
 
     Particles &particles() { return particles_; }
     const WorldSettings &settings() const { return settings_; }
+    const char *integrator_name() const { return integrator_->name; }
 
     uint32_t add_particle(const float pos[3], float inverse_mass);
 

@@ -52,9 +52,21 @@ void push_scene_world(lua_State *L, const char *path) {
     lua_settop(L, base + 1);
 }
 
+// A scene path as given, else relative to the installed scripts directory
+// or its parent (so "scripts/cloth.lua" is found from anywhere).
+std::string resolve_scene(const std::string &path) {
+    std::error_code ec;
+    if (fs::exists(path, ec) || fs::path(path).is_absolute()) return path;
+    const fs::path scripts = fs::path(script_library_dir()).parent_path();
+    for (const fs::path &base : {scripts, scripts.parent_path()})
+        if (fs::exists(base / path, ec)) return (base / path).string();
+    return path;
+}
+
 // tether.load(path [, args]): runs a scene file with tether.args replaced; returns its world.
 int tether_load(lua_State *L) {
-    const char *path = luaL_checkstring(L, 1);
+    const std::string resolved = resolve_scene(luaL_checkstring(L, 1));
+    const char *path = resolved.c_str();
     lua_settop(L, 2);
     if (!lua_isnil(L, 2)) luaL_checktype(L, 2, LUA_TTABLE);
     else lua_newtable(L), lua_replace(L, 2);
@@ -66,7 +78,7 @@ int tether_load(lua_State *L) {
         push_scene_world(L, lua_tostring(L, 1));
         return 1;
     });
-    lua_pushvalue(L, 1);
+    lua_pushstring(L, path);
     const int status = lua_pcall(L, 1, 1, 0);
     lua_pushvalue(L, 4);
     lua_setfield(L, 3, "args");
