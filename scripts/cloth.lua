@@ -6,7 +6,8 @@
 --   tether run scripts/cloth.lua --set n=128 --set iterations=8
 local n = tether.args.n or 32
 local iterations = tether.args.iterations or 8
-local approx = { approx = tether.args.approx ~= false }  -- --set approx=false: exact projection
+-- --set approx=false: exact projection; --set shake=true: SHAKE projection
+local approx = { approx = tether.args.approx ~= false, shake = tether.args.shake == true }
 local h = 1 / (n - 1)
 
 local w = tether.world { gravity = { 0, -9.81, 0 }, dt = 1 / 60, iterations = iterations }

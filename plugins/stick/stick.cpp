@@ -29,6 +29,8 @@ struct Stick {
     float weight_a, weight_b;  // the true mass weights w/(w_a+w_b), 0 when both immovable
     float inv_mass_sum; // w_a + w_b, for the compliant step
     float lambda;       // the compliant step's accumulated multiplier, reset each (sub)step
+    uint32_t shake;     // 1: project along the start-of-step direction (parameter)
+    uint32_t fallbacks; // SHAKE steps refused by the safeguard, projected classically
 };
 
 // Below this |δ|² (|δ| ≈ 1e-15) the direction a→b is rounding noise; such a
@@ -74,8 +76,13 @@ int init(const tether_particles *p, void *item, char *err, size_t err_size) noex
     c.inv_mass_sum = w;
     c.weight_a = w > 0 ? wa / w : 0.0f;
     c.weight_b = w > 0 ? 1.0f - c.weight_a : 0.0f;  // as the SIMD path derives it
-    c.wa = (w > 0 && c.compliance == 0) ? c.weight_a : -1.0f;
+    c.wa = (w > 0 && c.compliance == 0 && !c.shake) ? c.weight_a : -1.0f;
     c.lambda = 0;
+    c.fallbacks = 0;
+    if (c.shake && c.compliance > 0) {
+        std::snprintf(err, err_size, "stick: shake and compliance cannot be combined (choose one)");
+        return 1;
+    }
     return 0;
 }
 
@@ -107,11 +114,69 @@ inline void project_compliant(tether_particles *p, Stick &c, const tether_step *
     x[c.b] -= kb * dx, y[c.b] -= kb * dy, z[c.b] -= kb * dz;
 }
 
+// The classic projection along the current direction, exact.
+inline void project_classic(tether_particles *p, const Stick &c) {
+    float *x = p->x, *y = p->y, *z = p->z;
+    const float dx = x[c.b] - x[c.a], dy = y[c.b] - y[c.a], dz = z[c.b] - z[c.a];
+    const float f = factor(length_sq(dx, dy, dz), -c.rest * c.rest);
+    const float sa = c.weight_a * f, sb = c.weight_b * f;
+    x[c.a] += sa * dx, y[c.a] += sa * dy, z[c.a] += sa * dz;
+    x[c.b] -= sb * dx, y[c.b] -= sb * dy, z[c.b] -= sb * dz;
+}
+
+// SHAKE (Ryckaert, Ciccotti, Berendsen 1977): correct along d, the stick's
+// direction at the start of the (sub)step (x*, which Verlet keeps), not the
+// current one. Then position Verlet with constraints is symplectic and
+// time-reversible: energy and angular momentum do not drain away. With
+// δ' = δ + g·d, |δ'|² = r² is solved by Newton steps on g. The linearisation
+// is only safe near the constraint: when d and δ are far from parallel, the
+// correction is large against r, or Newton does not settle, the stick takes
+// the classic projection instead, and the fallback is counted.
+constexpr float kShakeMinCos = 0.5f;      // d and δ within 60°
+constexpr float kShakeMaxMove = 0.5f;     // |g·d| at most half the rest length
+constexpr int kShakeNewtonSteps = 4;
+constexpr float kShakeTolerance = 1e-6f;  // on |δ'|²/r² − 1
+
+inline void project_shake(tether_particles *p, Stick &c) {
+    float *x = p->x, *y = p->y, *z = p->z;
+    const float dxo = p->px[c.b] - p->px[c.a], dyo = p->py[c.b] - p->py[c.a], dzo = p->pz[c.b] - p->pz[c.a];
+    const float dx = x[c.b] - x[c.a], dy = y[c.b] - y[c.a], dz = z[c.b] - z[c.a];
+    const float r2 = c.rest * c.rest;
+    const float d_d = length_sq(dxo, dyo, dzo), delta_d = dx * dxo + dy * dyo + dz * dzo;
+    const float delta2 = length_sq(dx, dy, dz);
+    bool safe = delta_d > kShakeMinCos * std::sqrt(d_d * delta2) && r2 > 0;
+    float g = 0;
+    for (int k = 0; safe && k < kShakeNewtonSteps; ++k) {
+        const float ex = dx + g * dxo, ey = dy + g * dyo, ez = dz + g * dzo;
+        const float e2 = length_sq(ex, ey, ez);
+        if (std::fabs(e2 / r2 - 1.0f) < kShakeTolerance) break;
+        const float slope = 2.0f * (ex * dxo + ey * dyo + ez * dzo);  // d|δ + g·d|²/dg
+        if (!(slope > 0)) safe = false;
+        else g += (r2 - e2) / slope;
+    }
+    if (safe) {
+        const float ex = dx + g * dxo, ey = dy + g * dyo, ez = dz + g * dzo;
+        safe = std::fabs(length_sq(ex, ey, ez) / r2 - 1.0f) < 1e-3f && g * g * d_d < kShakeMaxMove * kShakeMaxMove * r2;
+    }
+    if (!safe) {
+        ++c.fallbacks;
+        return project_classic(p, c);
+    }
+    // δ' = δ + g·d: a moves by −w_a/(w_a+w_b)·g·d, b by +w_b/(w_a+w_b)·g·d.
+    const float ga = c.weight_a * g, gb = c.weight_b * g;
+    x[c.a] -= ga * dxo, y[c.a] -= ga * dyo, z[c.a] -= ga * dzo;
+    x[c.b] += gb * dxo, y[c.b] += gb * dyo, z[c.b] += gb * dzo;
+}
+
 // With δ = x_b − x_a, moving a by wa·s·δ and b by −wb·s·δ makes |δ'| = r: a
 // stretched stick (s > 0) shortens, a compressed one (s < 0) lengthens, and
 // Σ m·x is kept because m_a·wa = m_b·wb.
 inline void project_one(tether_particles *p, Stick &c, const tether_step *s) {
-    if (c.wa < 0) return project_compliant(p, c, s);
+    if (c.wa < 0) {
+        if (c.shake) return project_shake(p, c);
+        if (c.inv_mass_sum > 0) return project_compliant(p, c, s);
+        return;  // both ends immovable
+    }
     float *__restrict x = p->x;
     float *__restrict y = p->y;
     float *__restrict z = p->z;
@@ -202,6 +267,13 @@ void project(tether_particles *p, void *items, uint32_t count, const tether_step
     for (; i < count; ++i) project_one(p, sticks[i], s);  // Gauss–Seidel: each sees its predecessors
 }
 
+constexpr const char *kCounterNames[] = {"shake_fallbacks", nullptr};
+
+void counters(const void *items, uint32_t count, uint64_t *totals) noexcept {
+    const Stick *sticks = static_cast<const Stick *>(items);
+    for (uint32_t i = 0; i < count; ++i) totals[0] += sticks[i].fallbacks;
+}
+
 void residual(const tether_particles *p, const void *items, uint32_t count, double *sum_sq,
               double *max) noexcept {
     const Stick *sticks = static_cast<const Stick *>(items);
@@ -227,6 +299,8 @@ constexpr tether_param kParams[] = {
      "use the square-root approximation (one division, no square root)"},
     {"compliance", TETHER_NUMBER, offsetof(Stick, compliance), 0, 0, 0, 1e10,
      "inverse stiffness, m/N (XPBD); 0 = rigid. A compliant stick uses the exact length"},
+    {"shake", TETHER_BOOL, offsetof(Stick, shake), 0, 0, 0, 1,
+     "project along the start-of-step direction (SHAKE: keeps energy), with a classic fallback"},
 };
 
 constexpr tether_constraint_kind kStick = {
@@ -239,6 +313,8 @@ constexpr tether_constraint_kind kStick = {
     .init = init,
     .project = project,
     .residual = residual,
+    .counter_names = kCounterNames,
+    .counters = counters,
 };
 
 int register_stick(const tether_registry *r) { return r->constraint(r->host, &kStick); }

@@ -17,17 +17,19 @@ return {
   doc = string.format("1 m pendulum from 90 deg: period against the exact %.5f s, energy drift", exact_period),
   seconds = 12,
   sweep = {
-    quick = sweep.join(sweep.product { integrator = { "verlet" }, dt = { 1 / 60, 1 / 240 }, approx = { false } },
-      sweep.product { integrator = { "xpbd" }, substeps = { 4, 16 }, dt = { 1 / 60 }, approx = { false } }),
+    quick = sweep.join(sweep.product { integrator = { "verlet" }, dt = { 1 / 60, 1 / 240 }, shake = { false, true } },
+      sweep.product { integrator = { "xpbd" }, substeps = { 4, 16 }, dt = { 1 / 60 }, shake = { false } }),
     full = sweep.join(
-      sweep.product { integrator = { "verlet" }, dt = { 1 / 60, 1 / 240, 1 / 960, 1 / 3840 }, approx = { false, true } },
-      sweep.product { integrator = { "xpbd" }, substeps = { 1, 2, 4, 8, 16 }, dt = { 1 / 60 }, approx = { false } }),
+      sweep.product { integrator = { "verlet" }, dt = { 1 / 60, 1 / 240, 1 / 960, 1 / 3840 }, approx = { false, true },
+        shake = { false } },
+      sweep.product { integrator = { "verlet" }, dt = { 1 / 60, 1 / 240, 1 / 960 }, shake = { true } },
+      sweep.product { integrator = { "xpbd" }, substeps = { 1, 2, 4, 8, 16 }, dt = { 1 / 60 }, shake = { false, true } }),
   },
   build = function(config)
     local w = tether.world { gravity = { 0, -g, 0 }, iterations = 1 }
     local pivot = w:particle { pos = { 0, 0, 0 }, mass = 0 }
     local bob = w:particle { pos = { L, 0, 0 }, mass = 1 }
-    w:stick(pivot, bob, { approx = config.approx })
+    w:stick(pivot, bob, { approx = config.approx == true, shake = config.shake == true })
     local s = w:stats()
     return w, { bob = bob, last_x = L, last_t = 0, crossings = {}, energy0 = s.kinetic_energy + s.potential_energy }
   end,
