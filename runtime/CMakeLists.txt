@@ -4,6 +4,7 @@ configure_file(lua/scene_test_source.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/scene_te
 
 add_library(tether_runtime STATIC
   core/particles.cpp
+  core/profile.cpp
   core/colouring.cpp
   core/constraint_batch.cpp
   core/thread_pool.cpp

@@ -20,7 +20,42 @@ struct RunOptions {
     bool json = false;
     lua::Args set;
     lua::Args world;
+    bool profile = false;
 };
+
+struct ProfileRow {
+    std::string stage, plugin;
+    double ms_total, ms_per_step, share;  // share of the whole step's time
+};
+
+// The step's stages as timed, with integration as what the others leave and
+// the plugin each stage belongs to.
+std::vector<ProfileRow> profile_rows(const World &world, PluginCatalog &catalog) {
+    std::vector<ProfileRow> rows;
+    const Profile *p = world.profile();
+    if (!p || world.steps() == 0) return rows;
+    double step_ms = 0, staged = 0;
+    for (const Profile::Stage &s : p->stages())
+        if (s.name == "step") step_ms = s.ms;
+        else staged += s.ms;
+    const double steps = double(world.steps());
+    auto plugin_of = [&](const std::string &kind) {
+        std::string error;
+        const Kind *k = catalog.find(kind, &error);
+        return k ? k->plugin : std::string("-");
+    };
+    rows.push_back({"integration", plugin_of(world.integrator_name()), step_ms - staged, 0, 0});
+    for (const Profile::Stage &s : p->stages()) {
+        if (s.name == "step") continue;
+        const size_t space = s.name.find(' ');
+        rows.push_back({s.name, space == std::string::npos ? "host" : plugin_of(s.name.substr(space + 1)), s.ms, 0, 0});
+    }
+    for (ProfileRow &r : rows) {
+        r.ms_per_step = r.ms_total / steps;
+        r.share = step_ms > 0 ? r.ms_total / step_ms : 0;
+    }
+    return rows;
+}
 
 bool take_pair(const std::string &v, lua::Args *into, std::string *why) {
     const size_t eq = v.find('=');
@@ -54,6 +89,8 @@ std::vector<Option> run_options(RunOptions *o) {
              o->threads = uint32_t(k);
              return true;
          }},
+        {"--profile", nullptr, "time each stage of the step (integration, each kind, contacts) and report it",
+         [o](const std::string &, std::string *) { return o->profile = true; }},
         {"--json", nullptr, "print one JSON object of results instead of a summary",
          [o](const std::string &, std::string *) { return o->json = true; }},
     };
@@ -68,7 +105,7 @@ bool parse(const Arguments &args, RunOptions *o, std::string *error) {
     return true;
 }
 
-void print_json(const RunOptions &o, const WorldSettings &settings, const Stats &s, const std::vector<std::string> &plugins, double ms_per_step) {
+void print_json(const RunOptions &o, const std::vector<ProfileRow> &profile, const WorldSettings &settings, const Stats &s, const std::vector<std::string> &plugins, double ms_per_step) {
     JsonWriter j;
     j.begin().key("scene").value(o.scene).key("steps").value(s.steps).key("particles").value(s.particles);
     j.key("constraints").begin();
@@ -88,6 +125,13 @@ void print_json(const RunOptions &o, const WorldSettings &settings, const Stats 
     for (const auto &[name, n] : s.counters) j.key(name).value((unsigned long long)n);
     j.end();
     j.key("contacts").value(s.contacts).key("max_penetration").value(s.max_penetration);
+    if (o.profile) {
+        j.key("profile").begin_array();
+        for (const ProfileRow &r : profile)
+            j.begin().key("stage").value(r.stage).key("plugin").value(r.plugin).key("ms_total").value(r.ms_total)
+                .key("ms_per_step").value(r.ms_per_step).key("share").value(r.share).end();
+        j.end_array();
+    }
     j.end();
     std::cout << j.str() << "\n";
 }
@@ -123,13 +167,22 @@ int run_command(const Arguments &args) {
     }
     if (o.solver || o.threads)
         world->set_solver(o.solver.value_or(world->settings().solver), o.threads.value_or(world->settings().threads));
+    if (o.profile) world->enable_profile();
     const auto start = std::chrono::steady_clock::now();
     for (long long i = 0; i < o.steps; ++i) world->step();
     const std::chrono::duration<double, std::milli> elapsed = std::chrono::steady_clock::now() - start;
     const double ms_per_step = o.steps ? elapsed.count() / double(o.steps) : 0;
 
     const Stats s = world->stats();
-    if (o.json) print_json(o, world->settings(), s, catalog.loaded(), ms_per_step);
+    const std::vector<ProfileRow> profile = profile_rows(*world, catalog);
+    if (!o.json && o.profile) {
+        std::printf("profile (%llu steps):\n  %-28s %-12s %12s %12s %7s\n", (unsigned long long)world->steps(), "stage",
+                    "plugin", "total ms", "ms/step", "share");
+        for (const ProfileRow &r : profile)
+            std::printf("  %-28s %-12s %12.3f %12.4f %6.1f%%\n", r.stage.c_str(), r.plugin.c_str(), r.ms_total,
+                        r.ms_per_step, 100 * r.share);
+    }
+    if (o.json) print_json(o, profile, world->settings(), s, catalog.loaded(), ms_per_step);
     else print_summary(o, s, catalog.loaded(), ms_per_step);
     return s.has_nan ? 1 : 0;
 }

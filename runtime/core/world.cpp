@@ -120,8 +120,16 @@ void World::step() {
     std::copy(std::begin(settings_.gravity), std::end(settings_.gravity), s.gravity);
     s.passes = passes_;
     s.step = steps_;
-    integrator_->step(&host_calls_, this, &view_, integrator_settings_.data(), &s);
+    {
+        // The whole step; integration is what its other stages leave.
+        StageTimer timer(profile_.get(), nullptr, "step", "");
+        integrator_->step(&host_calls_, this, &view_, integrator_settings_.data(), &s);
+    }
     ++steps_;
+}
+
+void World::enable_profile() {
+    if (!profile_) profile_ = std::make_unique<Profile>();
 }
 
 void World::host_detect(tether_world *w, const tether_step *s) { static_cast<World *>(w)->detect(*s); }
@@ -132,7 +140,10 @@ void World::detect(const tether_step &s) {
     contacts_.clear();
     const tether_contacts sink = contacts_.sink();
     for (const ColliderBatch &c : colliders_)
-        if (c.kind->detect) c.kind->detect(&view_, c.items.data(), c.count, c.state, &s, &sink);
+        if (c.kind->detect) {
+            StageTimer timer(profile_.get(), c.kind, "detect ", c.kind->name);
+            c.kind->detect(&view_, c.items.data(), c.count, c.state, &s, &sink);
+        }
 }
 
 void World::relax(const tether_step &step) {
@@ -154,10 +165,16 @@ void World::relax(const tether_step &step) {
             }
             if (merged.end > merged.begin) project(b, merged, s);
         }
-        if (!contacts_.empty()) contacts_.project(view_);
+        if (!contacts_.empty()) {
+            StageTimer timer(profile_.get(), &contacts_, "contacts", "");
+            contacts_.project(view_);
+        }
         if (any_collider_project_)
             for (const ColliderBatch &c : colliders_)
-                if (c.kind->project) c.kind->project(&view_, c.items.data(), c.count, c.state, &s);
+                if (c.kind->project) {
+                    StageTimer timer(profile_.get(), c.kind, "collider ", c.kind->name);
+                    c.kind->project(&view_, c.items.data(), c.count, c.state, &s);
+                }
     }
 }
 
@@ -184,6 +201,7 @@ void project_share(void *context, uint32_t worker, uint32_t workers) {
 }  // namespace
 
 void World::project(ConstraintBatch &b, const ConstraintBatch::Range &r, const tether_step &step) {
+    StageTimer timer(profile_.get(), b.kind(), "constraint ", b.kind()->name);
     tether_step s = step;
     s.independent = r.independent;
     const uint32_t n = r.end - r.begin;

@@ -6,6 +6,7 @@
 #include "core/constraint_batch.h"
 #include "core/contacts.h"
 #include "core/particles.h"
+#include "core/profile.h"
 #include "core/thread_pool.h"
 
 #include <tether/plugin.h>
@@ -89,6 +90,10 @@ public:
     void step();
     uint64_t steps() const { return steps_; }
 
+    // Starts timing the step's stages (tether run --profile); nullptr when off.
+    void enable_profile();
+    const Profile *profile() const { return profile_.get(); }
+
     Stats stats();
 
     // FNV-1a over the bits of every position and previous position: equal
@@ -119,6 +124,7 @@ private:
     uint32_t passes_ = 0;
     uint64_t steps_ = 0;
     std::unique_ptr<ThreadPool> pool_;
+    std::unique_ptr<Profile> profile_;
 };
 
 }  // namespace tether
