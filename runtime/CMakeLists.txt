@@ -8,6 +8,7 @@ add_library(tether_runtime STATIC
   core/colouring.cpp
   core/constraint_batch.cpp
   core/thread_pool.cpp
+  core/watchdog.cpp
   core/contacts.cpp
   core/world.cpp
   plugins/plugin_catalog.cpp
@@ -20,6 +21,8 @@ add_library(tether_runtime STATIC
   bench/baseline.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/scene_test_source.cpp)
 target_include_directories(tether_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# The watchdog's per-step sums are SIMD reductions (no OpenMP runtime needed).
+set_source_files_properties(core/watchdog.cpp PROPERTIES COMPILE_OPTIONS -fopenmp-simd)
 find_package(Threads REQUIRED)
 target_link_libraries(tether_runtime PUBLIC Tether::plugin_api PkgConfig::LUA Threads::Threads ${CMAKE_DL_LIBS})
 

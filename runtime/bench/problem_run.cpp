@@ -161,7 +161,22 @@ RunResult run_problem(PluginCatalog &catalog, const ProblemInfo &problem, const 
     using clock = std::chrono::steady_clock;
     for (long long k = 0; k < steps; ++k) {
         const auto start = clock::now();
-        world.step();
+        if (!world.step()) {  // diverged: infinitely wrong, whatever its errors() would say
+            r.ms_per_sim_s = chunk_ms[0] / (double(std::max(k, 1LL)) * dt);
+            r.ms_per_step = r.ms_per_sim_s * dt;
+            lua_getfield(L, t, "errors");
+            lua_pushvalue(L, world_index);
+            lua_pushvalue(L, state_index);
+            if (lua_pcall(L, 2, 1, 0) == LUA_OK && lua_istable(L, -1)) {
+                lua_pushnil(L);
+                while (lua_next(L, -2)) {
+                    r.errors[text_of(L, -2)] = INFINITY;
+                    lua_pop(L, 1);
+                }
+            }
+            if (r.errors.empty()) r.errors["diverged"] = INFINITY;
+            return r;
+        }
         chunk_ms[size_t(k * chunks / steps)] += std::chrono::duration<double, std::milli>(clock::now() - start).count();
         if (sample_every > 0 && (k + 1) % sample_every == 0 && lua_isfunction(L, sample)) {
             lua_pushvalue(L, sample);

@@ -33,6 +33,7 @@ public:
     JsonWriter &value(int n) { return raw(std::to_string(n)); }
     JsonWriter &value(unsigned n) { return raw(std::to_string(n)); }
     JsonWriter &value(unsigned long n) { return raw(std::to_string(n)); }
+    JsonWriter &raw_null() { return raw("null"); }
     const std::string &str() const { return out_; }
 
     static std::string quote(const std::string &s) {

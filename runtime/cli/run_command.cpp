@@ -105,7 +105,7 @@ bool parse(const Arguments &args, RunOptions *o, std::string *error) {
     return true;
 }
 
-void print_json(const RunOptions &o, const std::vector<ProfileRow> &profile, const WorldSettings &settings, const Stats &s, const std::vector<std::string> &plugins, double ms_per_step) {
+void print_json(const RunOptions &o, const std::string &divergence, const std::vector<ProfileRow> &profile, const WorldSettings &settings, const Stats &s, const std::vector<std::string> &plugins, double ms_per_step) {
     JsonWriter j;
     j.begin().key("scene").value(o.scene).key("steps").value(s.steps).key("particles").value(s.particles);
     j.key("constraints").begin();
@@ -125,6 +125,9 @@ void print_json(const RunOptions &o, const std::vector<ProfileRow> &profile, con
     for (const auto &[name, n] : s.counters) j.key(name).value((unsigned long long)n);
     j.end();
     j.key("contacts").value(s.contacts).key("max_penetration").value(s.max_penetration);
+    j.key("diverged");
+    if (divergence.empty()) j.raw_null();
+    else j.value(divergence);
     if (o.profile) {
         j.key("profile").begin_array();
         for (const ProfileRow &r : profile)
@@ -169,9 +172,10 @@ int run_command(const Arguments &args) {
         world->set_solver(o.solver.value_or(world->settings().solver), o.threads.value_or(world->settings().threads));
     if (o.profile) world->enable_profile();
     const auto start = std::chrono::steady_clock::now();
-    for (long long i = 0; i < o.steps; ++i) world->step();
+    long long taken = 0;
+    while (taken < o.steps && world->step()) ++taken;
     const std::chrono::duration<double, std::milli> elapsed = std::chrono::steady_clock::now() - start;
-    const double ms_per_step = o.steps ? elapsed.count() / double(o.steps) : 0;
+    const double ms_per_step = taken ? elapsed.count() / double(taken) : 0;
 
     const Stats s = world->stats();
     const std::vector<ProfileRow> profile = profile_rows(*world, catalog);
@@ -182,9 +186,11 @@ int run_command(const Arguments &args) {
             std::printf("  %-28s %-12s %12.3f %12.4f %6.1f%%\n", r.stage.c_str(), r.plugin.c_str(), r.ms_total,
                         r.ms_per_step, 100 * r.share);
     }
-    if (o.json) print_json(o, profile, world->settings(), s, catalog.loaded(), ms_per_step);
+    const std::string divergence = world->divergence_message();
+    if (!divergence.empty()) std::cerr << "tether run: " << o.scene << ": " << divergence << "\n";
+    if (o.json) print_json(o, divergence, profile, world->settings(), s, catalog.loaded(), ms_per_step);
     else print_summary(o, s, catalog.loaded(), ms_per_step);
-    return s.has_nan ? 1 : 0;
+    return s.has_nan || !divergence.empty() ? 1 : 0;
 }
 
 }  // namespace tether::cli

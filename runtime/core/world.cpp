@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 
 namespace tether {
@@ -112,8 +113,10 @@ void World::prepare() {
 
 const tether_host World::host_calls_ = {&World::host_detect, &World::host_relax};
 
-void World::step() {
+bool World::step() {
+    if (divergence_) return false;
     prepare();
+    if (settings_.watchdog && !watchdog_.armed()) watchdog_.arm(particles_, settings_.gravity, settings_.dt);
     view_ = particles_.view();
     tether_step s{};
     s.dt = settings_.dt;
@@ -126,6 +129,36 @@ void World::step() {
         integrator_->step(&host_calls_, this, &view_, integrator_settings_.data(), &s);
     }
     ++steps_;
+    if (settings_.watchdog) {
+        StageTimer timer(profile_.get(), &watchdog_, "watchdog", "");
+        Divergence d;
+        if (!watchdog_.check(particles_, settings_.dt, steps_, &d)) {
+            divergence_ = d;
+            double worst = -1;
+            for (ConstraintBatch &b : constraints_) {
+                if (!b.kind()->residual || b.active() == 0) continue;
+                double sum = 0, max = 0;
+                b.kind()->residual(&view_, b.items(), b.active(), &sum, &max);
+                if (!(max <= worst)) worst = max, divergence_kind_ = b.kind()->name;  // NaN counts as worst
+            }
+            return false;
+        }
+    }
+    return true;
+}
+
+std::string World::divergence_message() const {
+    if (!divergence_) return "";
+    const Divergence &d = *divergence_;
+    const Particles &p = particles_;
+    char text[512];
+    std::snprintf(text, sizeof text,
+                  "diverged at step %llu: %s (kinetic energy %.3g J against the scene's scale %.3g J); "
+                  "worst particle #%u at (%g, %g, %g)%s%s",
+                  (unsigned long long)d.step, d.reason.c_str(), d.kinetic_energy, d.energy_scale, d.particle + 1,
+                  double(p.x[d.particle]), double(p.y[d.particle]), double(p.z[d.particle]),
+                  divergence_kind_.empty() ? "" : "; largest constraint error in kind ", divergence_kind_.c_str());
+    return text;
 }
 
 void World::enable_profile() {

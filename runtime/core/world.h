@@ -8,11 +8,13 @@
 #include "core/particles.h"
 #include "core/profile.h"
 #include "core/thread_pool.h"
+#include "core/watchdog.h"
 
 #include <tether/plugin.h>
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,6 +36,7 @@ struct WorldSettings {
     uint32_t iterations = 8;  // relaxation passes of the default group
     Solver solver = Solver::gauss_seidel;
     uint32_t threads = 1;     // used by the coloured solver
+    bool watchdog = true;     // stop and report when the state diverges
 };
 
 // A solver by name (see solver_names); false for anything else.
@@ -75,6 +78,7 @@ public:
     uint32_t group_count() const { return uint32_t(group_passes_.size()); }
     void set_iterations(uint32_t iterations);
     void set_solver(Solver solver, uint32_t threads);
+    void set_watchdog(bool on) { settings_.watchdog = on; }
 
     // Adds a filled item record; the kind must outlive the world.
     uint32_t add_constraint(const tether_constraint_kind *kind, const void *record,
@@ -87,8 +91,14 @@ public:
     void *collider_record(const tether_collider_kind *kind, uint32_t id);
     void collider_changed(const tether_collider_kind *kind);
 
-    void step();
+    // One step; false once the watchdog has found the state diverged (the
+    // world then stays as it was when that was found and steps no more).
+    bool step();
     uint64_t steps() const { return steps_; }
+    // Set when the watchdog stopped the world: what, where, and the constraint
+    // kind with the largest error then.
+    const std::optional<Divergence> &divergence() const { return divergence_; }
+    std::string divergence_message() const;
 
     // Starts timing the step's stages (tether run --profile); nullptr when off.
     void enable_profile();
@@ -125,6 +135,9 @@ private:
     uint64_t steps_ = 0;
     std::unique_ptr<ThreadPool> pool_;
     std::unique_ptr<Profile> profile_;
+    Watchdog watchdog_;
+    std::optional<Divergence> divergence_;
+    std::string divergence_kind_;
 };
 
 }  // namespace tether

@@ -18,6 +18,7 @@ struct WorldRecord {
     float dt;
     float iterations;
     float threads;
+    uint32_t watchdog;
 };
 constexpr tether_param world_params[] = {
     {"gravity", TETHER_VEC3, offsetof(WorldRecord, gravity), 0, TETHER_DERIVED, -1e6, 1e6,
@@ -27,6 +28,8 @@ constexpr tether_param world_params[] = {
      "relaxation passes per step (a whole number)"},
     {"threads", TETHER_NUMBER, offsetof(WorldRecord, threads), 0, 1, 1, 256,
      "threads for the coloured solver (a whole number)"},
+    {"watchdog", TETHER_BOOL, offsetof(WorldRecord, watchdog), 0, 1, 0, 1,
+     "stop with a report when positions stop being finite or the kinetic energy runs away"},
 };
 
 struct ParticleRecord {
@@ -175,7 +178,8 @@ int w_step(lua_State *L) {
     LuaWorld &w = check_world(L, 1);
     const lua_Integer n = luaL_optinteger(L, 2, 1);
     if (n < 0) luaL_error(L, "w:step: step count = %d: must be ≥ 0", int(n));
-    for (lua_Integer i = 0; i < n; ++i) w.world->step();
+    for (lua_Integer i = 0; i < n; ++i)
+        if (!w.world->step()) luaL_error(L, "w:step: the world %s", w.world->divergence_message().c_str());
     return 0;
 }
 
@@ -299,6 +303,10 @@ int w_stats(lua_State *L) {
     lua_pushinteger(L, lua_Integer(s.contacts));
     lua_setfield(L, -2, "contacts");
     set_number(L, "max_penetration", s.max_penetration);
+    if (w.world->divergence()) {
+        lua_pushstring(L, w.world->divergence_message().c_str());
+        lua_setfield(L, -2, "diverged");
+    }
     return 1;
 }
 
@@ -459,6 +467,7 @@ int new_world(lua_State *L) {
     ws.iterations = check_whole(L, "tether.world", "iterations", r.iterations);
     ws.solver = solver;
     ws.threads = check_whole(L, "tether.world", "threads", r.threads);
+    ws.watchdog = r.watchdog != 0;
     const tether_particles none{};
     run_init(L, "tether.world", kind->init(), none, settings.data());
 

@@ -32,12 +32,21 @@ void TetherRun(benchmark::State &state) {
     }
     world->set_solver(state.range(0) ? tether::Solver::coloured : tether::Solver::gauss_seidel,
                       uint32_t(state.range(1)));
+    world->set_watchdog(state.range(2) != 0);
     for (auto _ : state) world->step();
     const double sticks = world->stats().constraints["stick"];
     state.counters["s_per_projection"] = benchmark::Counter(
         double(state.iterations()) * kIterations * sticks, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
-// Arguments: coloured solver (0/1), threads.
-BENCHMARK(TetherRun)->Args({0, 1})->Args({1, 1})->Args({1, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
+// Arguments: coloured solver (0/1), threads, watchdog (0/1: its cost is the
+// difference of the first two).
+BENCHMARK(TetherRun)
+    ->Args({0, 1, 1})
+    ->Args({0, 1, 0})
+    ->Args({1, 1, 1})
+    ->Args({1, 1, 0})
+    ->Args({1, 2, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace

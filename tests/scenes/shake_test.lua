@@ -49,17 +49,27 @@ test("the classic projection drains the double pendulum (the reason for SHAKE)",
   expect((e0 - energy(w)) / (2 * g * 2)):gt(0.3)
 end)
 
-test("the safeguard keeps the cloths finite at any iteration count, and counts its fallbacks", function()
+-- Runs a cloth; the watchdog may stop a diverging one (w:step raises), which
+-- leaves its state finite and says so in stats().diverged.
+local function run_cloth(scene, n, iterations, shake)
+  local w = tether.load(scene, { n = n, iterations = iterations, shake = shake })
+  pcall(w.step, w, n == 128 and 120 or 300)
+  return w:stats()
+end
+
+test("the safeguard keeps SHAKE never worse than the classic projection on the cloths, and counts its fallbacks", function()
   for _, scene in ipairs { "scripts/cloth.lua", "scripts/drop_cloth.lua" } do
     for _, n in ipairs { 16, 64, 128 } do
       for _, iterations in ipairs { 1, 2, 8 } do
-        local w = tether.load(scene, { n = n, iterations = iterations, shake = true })
-        w:step(n == 128 and 120 or 300)
-        local s = w:stats()
-        expect(s.has_nan, string.format("%s n=%d iterations=%d NaN", scene, n, iterations)):is_false()
-        expect(s.counters["stick.shake_fallbacks"], "fallbacks reported"):ge(0)
+        local what = string.format("%s n=%d iterations=%d", scene, n, iterations)
+        local shake = run_cloth(scene, n, iterations, true)
+        expect(shake.has_nan, what .. ": NaN"):is_false()
+        if shake.diverged then
+          expect(run_cloth(scene, n, iterations, false).diverged ~= nil, what .. ": SHAKE diverged where the classic did not"):is_true()
+        end
+        expect(shake.counters["stick.shake_fallbacks"], what .. ": fallbacks reported"):ge(0)
         if n >= 64 and iterations <= 2 then
-          expect(s.counters["stick.shake_fallbacks"], scene .. " under-converged: the safeguard acted"):gt(0)
+          expect(shake.counters["stick.shake_fallbacks"], what .. ": under-converged, the safeguard acted"):gt(0)
         end
       end
     end

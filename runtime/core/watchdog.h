@@ -1,0 +1,37 @@
+#pragma once
+// The divergence watchdog: after every step, one pass over the particles
+// checks that positions are finite and that the kinetic energy has not run
+// away. It tells divergence from inaccuracy by scale, not by error: a run is
+// diverged when its kinetic energy exceeds a thousand times the scene's own
+// energy scale (what it started with, plus what gravity could give its mass
+// across its size), which an inaccurate but bounded run never reaches.
+#include "core/particles.h"
+
+#include <cstdint>
+#include <string>
+
+namespace tether {
+
+struct Divergence {
+    uint64_t step = 0;
+    uint32_t particle = 0;  // 0-based; the worst one
+    std::string reason;     // "not finite", "runaway kinetic energy"
+    double kinetic_energy = 0, energy_scale = 0;
+};
+
+class Watchdog {
+public:
+    // Sets the energy scale from the state before the first step.
+    void arm(const Particles &p, const float gravity[3], double dt);
+    bool armed() const { return armed_; }
+    // False, with *out filled, when the state has diverged.
+    bool check(const Particles &p, double dt, uint64_t step, Divergence *out) const;
+
+    static constexpr double kRunawayFactor = 1e3;
+
+private:
+    bool armed_ = false;
+    double energy_scale_ = 0;
+};
+
+}  // namespace tether
