@@ -15,27 +15,35 @@ option(TETHER_TESTS "Build the tests and benchmarks" ON)
 if(TETHER_NATIVE)
   add_compile_options($<$<CONFIG:Release>:-march=native>)
 endif()
-# Kind structs grow by appending optional fields, left zero by older initialisers.
-add_compile_options(-Wall -Wextra -Wno-missing-field-initializers)
+add_compile_options(-Wall -Wextra)
 
 include(GNUInstallDirs)
 # Same layout in the build tree and under an install prefix, so the
-# executable finds its plugins and scene library relative to itself.
-set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
-set(TETHER_PLUGIN_DIR_REL lib/tether/plugins)
+# executable and the Lua module find plugins and the scene library relative
+# to themselves. The plugin directory is set by TetherPlugin.cmake, which
+# plugin projects share.
+set(TETHER_BIN_DIR_REL ${CMAKE_INSTALL_BINDIR})
+set(TETHER_LUA_DIR_REL lib/lua/5.4)
 set(TETHER_SCRIPT_DIR_REL share/tether/scripts)
-set(TETHER_PLUGIN_OUTPUT_DIR ${CMAKE_BINARY_DIR}/${TETHER_PLUGIN_DIR_REL})
+set(TETHER_CMAKE_DIR_REL lib/cmake/Tether)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/${TETHER_BIN_DIR_REL})
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LUA REQUIRED IMPORTED_TARGET lua5.4)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(ccd CONFIG REQUIRED)
 
+# What a plugin compiles against: the ABI header, and no warning for the
+# optional kind fields it leaves out (they grow by appending; left zero).
 add_library(tether_plugin_api INTERFACE)
 add_library(Tether::plugin_api ALIAS tether_plugin_api)
+set_target_properties(tether_plugin_api PROPERTIES EXPORT_NAME plugin_api)
 target_include_directories(tether_plugin_api INTERFACE
   $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/runtime/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_options(tether_plugin_api INTERFACE
+  $<$<COMPILE_LANG_AND_ID:CXX,GNU,Clang>:-Wno-missing-field-initializers>
+  $<$<COMPILE_LANG_AND_ID:C,GNU,Clang>:-Wno-missing-field-initializers>)
 
 include(cmake/TetherPlugin.cmake)
 include(cmake/TetherSceneTests.cmake)
@@ -45,6 +53,7 @@ add_subdirectory(plugins)
 
 install(DIRECTORY scripts/ DESTINATION ${TETHER_SCRIPT_DIR_REL})
 install(DIRECTORY runtime/include/tether DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+include(cmake/TetherPackage.cmake)
 
 if(TETHER_TESTS)
   enable_testing()

@@ -2,7 +2,13 @@ file(READ lua/scene_test.lua TETHER_SCENE_TEST_LUA)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS lua/scene_test.lua)
 configure_file(lua/scene_test_source.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/scene_test_source.cpp @ONLY)
 
-add_library(tether_runtime STATIC
+# The runtime is compiled once, as objects, for two images: the `tether`
+# executable, which links the Lua library, and the Lua module tether.so, which
+# must not (the stock lua5.4 interpreter has Lua built in and provides its
+# symbols; a second copy of Lua in one process breaks it). Hidden by default,
+# so the module exports luaopen_tether only.
+add_library(tether_runtime_objects OBJECT
+  layout/layout.cpp
   core/particles.cpp
   core/constraint_batch.cpp
   core/contacts.cpp
@@ -10,19 +16,44 @@ add_library(tether_runtime STATIC
   plugins/plugin_catalog.cpp
   lua/lua_schema.cpp
   lua/lua_world.cpp
+  lua/lua_module.cpp
   lua/lua_host.cpp
   bench/reference_cloth_loop.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/scene_test_source.cpp)
-target_include_directories(tether_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(tether_runtime PUBLIC Tether::plugin_api PkgConfig::LUA ${CMAKE_DL_LIBS})
+set_target_properties(tether_runtime_objects PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+target_include_directories(tether_runtime_objects PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${LUA_INCLUDE_DIRS})
+target_link_libraries(tether_runtime_objects PUBLIC Tether::plugin_api ${CMAKE_DL_LIBS})
+target_compile_definitions(tether_runtime_objects PRIVATE
+  TETHER_VERSION="${PROJECT_VERSION}"
+  TETHER_BIN_DIR_REL="${TETHER_BIN_DIR_REL}"
+  TETHER_LUA_DIR_REL="${TETHER_LUA_DIR_REL}"
+  TETHER_PLUGIN_DIR_REL="${TETHER_PLUGIN_DIR_REL}"
+  TETHER_SCRIPT_DIR_REL="${TETHER_SCRIPT_DIR_REL}")
+
+add_library(tether_runtime STATIC)
+target_link_libraries(tether_runtime PUBLIC tether_runtime_objects PkgConfig::LUA)
+
+# Plugins are opened at run time, so building either image builds them too.
+set(builtin_plugins verlet stick pin box_world plane)
 
 add_executable(tether cli/main.cpp cli/options.cpp cli/run_command.cpp cli/test_command.cpp cli/plugins_command.cpp)
+add_executable(Tether::tether ALIAS tether)
 target_link_libraries(tether PRIVATE tether_runtime)
-# Plugins are opened at run time, so building `tether` builds them too.
-add_dependencies(tether verlet stick pin box_world plane)
-install(TARGETS tether RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+add_dependencies(tether ${builtin_plugins})
+set_target_properties(tether PROPERTIES EXPORT_NAME tether)
+install(TARGETS tether EXPORT TetherTargets RUNTIME DESTINATION ${TETHER_BIN_DIR_REL})
+
+# require "tether" from lua5.4: <prefix>/lib/lua/5.4/tether.so, in the build
+# tree as after install.
+add_library(tether_lua MODULE)
+target_link_libraries(tether_lua PRIVATE tether_runtime_objects)
+set_target_properties(tether_lua PROPERTIES OUTPUT_NAME tether PREFIX ""
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/${TETHER_LUA_DIR_REL})
+add_dependencies(tether_lua ${builtin_plugins})
+install(TARGETS tether_lua LIBRARY DESTINATION ${TETHER_LUA_DIR_REL})
 
 # The scene library sits at the same place relative to the executable in the
 # build tree as after install.
-file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share/tether)
+cmake_path(GET TETHER_SCRIPT_DIR_REL PARENT_PATH script_parent)
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/${script_parent})
 file(CREATE_LINK ${CMAKE_SOURCE_DIR}/scripts ${CMAKE_BINARY_DIR}/${TETHER_SCRIPT_DIR_REL} SYMBOLIC)

@@ -1,22 +1,14 @@
 #include "lua/lua_host.h"
 
 #include "lua/lua_handles.h"
+#include "lua/lua_module.h"
 
 #include <cstring>
-#include <filesystem>
 #include <iostream>
-
-namespace fs = std::filesystem;
 
 namespace tether::lua {
 
 extern const char *const scene_test_source;
-
-std::string script_library_dir() {
-    std::error_code ec;
-    const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-    return (exe.parent_path() / ".." / "share" / "tether" / "scripts" / "lib").lexically_normal().string();
-}
 
 namespace {
 
@@ -37,82 +29,21 @@ bool call(lua_State *L, int nargs, int nresults, std::string *error) {
     return false;
 }
 
-// Runs a scene file and leaves its world on the stack (or raises).
-void push_scene_world(lua_State *L, const char *path) {
-    const int base = lua_gettop(L);
-    lua_pushnil(L);
-    lua_setfield(L, LUA_REGISTRYINDEX, "tether.last_world");
-    if (luaL_loadfile(L, path) != LUA_OK) lua_error(L);
-    lua_call(L, 0, 1);
-    if (!luaL_testudata(L, -1, world_type)) {
-        lua_pop(L, 1);
-        if (lua_getfield(L, LUA_REGISTRYINDEX, "tether.last_world") == LUA_TNIL)
-            luaL_error(L, "%s: the scene created no world (call tether.world{...})", path);
-    }
-    lua_settop(L, base + 1);
-}
-
-// tether.load(path [, args]): runs a scene file with tether.args replaced; returns its world.
-int tether_load(lua_State *L) {
-    const char *path = luaL_checkstring(L, 1);
-    lua_settop(L, 2);
-    if (!lua_isnil(L, 2)) luaL_checktype(L, 2, LUA_TTABLE);
-    else lua_newtable(L), lua_replace(L, 2);
-    lua_getglobal(L, "tether");
-    lua_getfield(L, -1, "args");  // saved, restored below
-    lua_pushvalue(L, 2);
-    lua_setfield(L, 3, "args");
-    lua_pushcfunction(L, [](lua_State *L) {
-        push_scene_world(L, lua_tostring(L, 1));
-        return 1;
-    });
-    lua_pushvalue(L, 1);
-    const int status = lua_pcall(L, 1, 1, 0);
-    lua_pushvalue(L, 4);
-    lua_setfield(L, 3, "args");
-    if (status != LUA_OK) return lua_error(L);
-    return 1;
-}
-
 }  // namespace
 
 LuaHost::LuaHost(PluginCatalog &catalog, const Args &args) : L_(luaL_newstate()), catalog_(catalog) {
     luaL_openlibs(L_);
-    register_world_types(L_);
-
-    lua_createtable(L_, 0, 4);
-    lua_pushlightuserdata(L_, &catalog_);
-    lua_pushcclosure(L_, new_world, 1);
-    lua_setfield(L_, -2, "world");
-    lua_pushcfunction(L_, tether_load);
-    lua_setfield(L_, -2, "load");
+    use_catalog(L_, catalog_);
+    luaL_requiref(L_, "tether", luaopen_tether, 0);
     push_args(L_, args);
     lua_setfield(L_, -2, "args");
-    lua_pushstring(L_, "0.1.0");
-    lua_setfield(L_, -2, "version");
-    lua_pushvalue(L_, -1);
-    lua_setglobal(L_, "tether");
-    luaL_getsubtable(L_, LUA_REGISTRYINDEX, LUA_LOADED_TABLE);
-    lua_insert(L_, -2);
-    lua_setfield(L_, -2, "tether");
-    lua_pop(L_, 1);
-
-    lua_getglobal(L_, "package");
-    lua_getfield(L_, -1, "path");
-    const std::string path = script_library_dir() + "/?.lua;" + lua_tostring(L_, -1);
-    lua_pop(L_, 1);
-    lua_pushstring(L_, path.c_str());
-    lua_setfield(L_, -2, "path");
     lua_pop(L_, 1);
 }
 
 LuaHost::~LuaHost() { lua_close(L_); }
 
 World *LuaHost::run_scene(const std::string &path, std::string *error) {
-    lua_pushcfunction(L_, [](lua_State *L) {
-        push_scene_world(L, lua_tostring(L, 1));
-        return 1;
-    });
+    lua_pushcfunction(L_, load_scene);
     lua_pushstring(L_, path.c_str());
     if (!call(L_, 1, 1, error)) return nullptr;
     lua_setfield(L_, LUA_REGISTRYINDEX, "tether.scene_world");  // keeps it alive

@@ -35,7 +35,4 @@ private:
     PluginCatalog &catalog_;
 };
 
-// Where `require` looks for the scene library (scripts/lib).
-std::string script_library_dir();
-
 }  // namespace tether::lua

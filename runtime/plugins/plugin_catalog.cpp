@@ -1,7 +1,8 @@
 #include "plugins/plugin_catalog.h"
 
+#include "layout/layout.h"
+
 #include <dlfcn.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -65,15 +66,22 @@ PluginCatalog::PluginCatalog(std::vector<fs::path> directories) : directories_(s
 }
 
 std::vector<fs::path> PluginCatalog::default_directories() {
-    std::vector<fs::path> dirs;
+    std::vector<fs::path> dirs, seen;
+    // A directory named twice (TETHER_PLUGIN_PATH may name the built-in one)
+    // is read once, at its first place.
+    auto add = [&](const fs::path &dir) {
+        std::error_code ec;
+        const fs::path canonical = fs::weakly_canonical(dir, ec);
+        if (std::find(seen.begin(), seen.end(), canonical) != seen.end()) return;
+        seen.push_back(canonical);
+        dirs.push_back(dir);
+    };
     if (const char *env = std::getenv("TETHER_PLUGIN_PATH")) {
         std::stringstream list(env);
         for (std::string dir; std::getline(list, dir, ':');)
-            if (!dir.empty()) dirs.emplace_back(dir);
+            if (!dir.empty()) add(dir);
     }
-    std::error_code ec;
-    const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-    if (!ec) dirs.push_back((exe.parent_path() / ".." / "lib" / "tether" / "plugins").lexically_normal());
+    add(layout::plugin_dir());
     return dirs;
 }
 

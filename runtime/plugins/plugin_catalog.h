@@ -56,7 +56,8 @@ public:
     // Earlier directories shadow later ones for the same kind name.
     explicit PluginCatalog(std::vector<std::filesystem::path> directories);
 
-    // The directories of TETHER_PLUGIN_PATH, then <executable>/../lib/tether/plugins.
+    // The directories of TETHER_PLUGIN_PATH, then the built-in plugins'
+    // (<prefix>/lib/tether/plugins, found by layout::plugin_dir()).
     static std::vector<std::filesystem::path> default_directories();
 
     // Finds a kind, opening its plugin if needed; nullptr with *error set otherwise.

@@ -1,0 +1,115 @@
+#include "lua/lua_module.h"
+
+#include "layout/layout.h"
+#include "lua/lua_handles.h"
+
+#include <new>
+#include <string>
+
+namespace tether::lua {
+
+namespace {
+
+constexpr const char *catalog_key = "tether.catalog";
+
+// The catalog of this Lua state: the host's, or one owned by the state and
+// destroyed with it. Lua runs finalizers in the reverse order objects were
+// marked for them, so worlds, made later, are finalized before the catalog
+// whose kinds they use.
+PluginCatalog *state_catalog(lua_State *L) {
+    if (lua_getfield(L, LUA_REGISTRYINDEX, catalog_key) != LUA_TNIL) {
+        auto *catalog = static_cast<PluginCatalog *>(lua_touserdata(L, -1));
+        lua_pop(L, 1);
+        return catalog;
+    }
+    lua_pop(L, 1);
+    auto *catalog = static_cast<PluginCatalog *>(lua_newuserdatauv(L, sizeof(PluginCatalog), 0));
+    new (catalog) PluginCatalog(PluginCatalog::default_directories());
+    lua_createtable(L, 0, 1);
+    lua_pushcfunction(L, [](lua_State *L) {
+        static_cast<PluginCatalog *>(lua_touserdata(L, 1))->~PluginCatalog();
+        return 0;
+    });
+    lua_setfield(L, -2, "__gc");
+    lua_setmetatable(L, -2);
+    lua_setfield(L, LUA_REGISTRYINDEX, catalog_key);
+    return catalog;
+}
+
+// tether.load(path [, args]): runs a scene file with tether.args replaced; returns its world.
+int tether_load(lua_State *L) {
+    luaL_checkstring(L, 1);
+    lua_settop(L, 2);
+    if (!lua_isnil(L, 2)) luaL_checktype(L, 2, LUA_TTABLE);
+    else lua_newtable(L), lua_replace(L, 2);
+    lua_getglobal(L, "tether");
+    lua_getfield(L, -1, "args");  // saved, restored below
+    lua_pushvalue(L, 2);
+    lua_setfield(L, 3, "args");
+    lua_pushcfunction(L, load_scene);
+    lua_pushvalue(L, 1);
+    const int status = lua_pcall(L, 1, 1, 0);
+    lua_pushvalue(L, 4);
+    lua_setfield(L, 3, "args");
+    if (status != LUA_OK) return lua_error(L);
+    return 1;
+}
+
+// `require "cloth"` finds the scene library first.
+void prepend_library_path(lua_State *L) {
+    lua_getglobal(L, "package");
+    lua_getfield(L, -1, "path");
+    const std::string path = layout::script_library_dir().string() + "/?.lua;" + lua_tostring(L, -1);
+    lua_pop(L, 1);
+    lua_pushstring(L, path.c_str());
+    lua_setfield(L, -2, "path");
+    lua_pop(L, 1);
+}
+
+}  // namespace
+
+void use_catalog(lua_State *L, PluginCatalog &catalog) {
+    lua_pushlightuserdata(L, &catalog);
+    lua_setfield(L, LUA_REGISTRYINDEX, catalog_key);
+}
+
+int load_scene(lua_State *L) {
+    const char *path = luaL_checkstring(L, 1);
+    lua_settop(L, 1);
+    lua_pushnil(L);
+    lua_setfield(L, LUA_REGISTRYINDEX, "tether.last_world");
+    if (luaL_loadfile(L, path) != LUA_OK) lua_error(L);
+    lua_call(L, 0, 1);
+    if (!luaL_testudata(L, -1, world_type)) {
+        lua_pop(L, 1);
+        if (lua_getfield(L, LUA_REGISTRYINDEX, "tether.last_world") == LUA_TNIL)
+            luaL_error(L, "%s: the scene created no world (call tether.world{...})", path);
+    }
+    return 1;
+}
+
+}  // namespace tether::lua
+
+// Also sets the global `tether`: scene files use it, and tether.load runs
+// them unchanged under the stock interpreter.
+extern "C" int luaopen_tether(lua_State *L) {
+    using namespace tether::lua;
+    luaL_checkversion(L);
+    tether::PluginCatalog *catalog = state_catalog(L);
+    register_world_types(L);
+    prepend_library_path(L);
+
+    lua_createtable(L, 0, 4);
+    lua_pushlightuserdata(L, catalog);
+    lua_pushcclosure(L, new_world, 1);
+    lua_setfield(L, -2, "world");
+    lua_pushcfunction(L, tether_load);
+    lua_setfield(L, -2, "load");
+    lua_newtable(L);
+    lua_setfield(L, -2, "args");
+    lua_pushstring(L, TETHER_VERSION);
+    lua_setfield(L, -2, "version");
+    lua_pushvalue(L, -1);
+    lua_setglobal(L, "tether");
+    return 1;
+}
