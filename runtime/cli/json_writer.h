@@ -22,6 +22,7 @@ public:
     JsonWriter &value(const std::string &s) { return raw(quote(s)); }
     JsonWriter &value(const char *s) { return raw(quote(s)); }
     JsonWriter &value(bool b) { return raw(b ? "true" : "false"); }
+    JsonWriter &null() { return raw("null"); }
     JsonWriter &value(double d) {  // JSON has no NaN: null stands for it
         char buf[32];
         if (!std::isfinite(d)) return raw("null");

@@ -1,0 +1,10 @@
+# The command line as scripts and CI use it: machine-readable output checked
+# by parsing it (JSON, JUnit XML, CSV), sharding, the progress line.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+
+foreach(script plugins_json_test)
+  add_test(NAME cli/${script} COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/${script}.py
+           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(cli/${script} PROPERTIES ENVIRONMENT
+    "TETHER_EXE=$<TARGET_FILE:tether>;TETHER_TEST_PLUGIN_DIR=$<TARGET_FILE_DIR:good>;TETHER_PLUGIN_PATH=")
+endforeach()
