@@ -53,33 +53,52 @@ World *LuaHost::run_scene(const std::string &path, std::string *error) {
     return w;
 }
 
-void LuaHost::run_tests(const std::string &path, int *passed, int *failed) {
+namespace {
+
+// Reads the runner's results table from the stack top.
+std::vector<CaseResult> read_results(lua_State *L) {
+    std::vector<CaseResult> results;
+    const lua_Integer n = luaL_len(L, -1);
+    for (lua_Integer i = 1; i <= n; ++i) {
+        lua_geti(L, -1, i);
+        CaseResult r;
+        lua_getfield(L, -1, "name");
+        lua_getfield(L, -2, "ok");
+        lua_getfield(L, -3, "message");
+        lua_getfield(L, -4, "ms");
+        if (lua_isstring(L, -4)) r.name = lua_tostring(L, -4);
+        r.passed = lua_toboolean(L, -3);
+        if (lua_isstring(L, -2)) r.message = lua_tostring(L, -2);
+        r.ms = lua_tonumber(L, -1);
+        lua_pop(L, 5);
+        results.push_back(std::move(r));
+    }
+    return results;
+}
+
+std::vector<CaseResult> file_failed(const std::string &path, const std::string &why) {
+    std::cout << "FAIL  " << path << ": " << why << "\n";
+    return {CaseResult{"", false, why, 0}};
+}
+
+}  // namespace
+
+std::vector<CaseResult> LuaHost::run_tests(const std::string &path) {
     std::string error;
     if (luaL_loadbuffer(L_, scene_test_source, std::strlen(scene_test_source), "=scene_test") != LUA_OK ||
-        !call(L_, 0, 1, &error)) {
-        std::cout << "FAIL  " << path << ": the test library failed: " << error << "\n";
-        ++*failed;
-        return;
-    }
+        !call(L_, 0, 1, &error))
+        return file_failed(path, "the test library failed: " + error);
     const int runner = lua_gettop(L_);
     if (luaL_loadfile(L_, path.c_str()) != LUA_OK || !call(L_, 0, 0, &error)) {
         if (error.empty()) error = lua_tostring(L_, -1), lua_pop(L_, 1);
-        std::cout << "FAIL  " << path << ": " << error << "\n";
-        ++*failed;
         lua_settop(L_, runner - 1);
-        return;
+        return file_failed(path, error);
     }
     lua_pushvalue(L_, runner);
     lua_pushstring(L_, path.c_str());
-    if (!call(L_, 1, 2, &error)) {
-        std::cout << "FAIL  " << path << ": " << error << "\n";
-        ++*failed;
-    } else {
-        *passed += int(lua_tointeger(L_, -2));
-        *failed += int(lua_tointeger(L_, -1));
-        lua_pop(L_, 2);
-    }
+    std::vector<CaseResult> results = call(L_, 1, 1, &error) ? read_results(L_) : file_failed(path, error);
     lua_settop(L_, runner - 1);
+    return results;
 }
 
 }  // namespace tether::lua

@@ -7,11 +7,22 @@
 
 #include <map>
 #include <string>
+#include <vector>
 
 namespace tether::lua {
 
 // `--set key=value` pairs; values that parse as numbers become numbers.
 using Args = std::map<std::string, std::string>;
+
+// One scene-test case's outcome. A file that fails as a whole (it does not
+// load, raises outside any case, or declares none) gives one result with an
+// empty name.
+struct CaseResult {
+    std::string name;
+    bool passed = false;
+    std::string message;  // why it failed
+    double ms = 0;        // CPU time of the case
+};
 
 class LuaHost {
 public:
@@ -27,8 +38,8 @@ public:
     // The world lives as long as this host.
     World *run_scene(const std::string &path, std::string *error);
 
-    // Runs the scene tests in a file; prints one line per case; adds to the counts.
-    void run_tests(const std::string &path, int *passed, int *failed);
+    // Runs the scene tests in a file, printing one line per case as it ends.
+    std::vector<CaseResult> run_tests(const std::string &path);
 
 private:
     lua_State *L_;

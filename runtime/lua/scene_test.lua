@@ -83,23 +83,25 @@ function expect_error(fn, text)
   return message
 end
 
+-- Runs the cases, printing a line for each as it ends; returns their
+-- results { name =, ok =, message =, ms = } in order (a result without a
+-- name is about the file itself).
 return function(file)
-  local passed, failed = 0, 0
+  local results = {}
   for _, case in ipairs(cases) do
     local start = os.clock()
     local ok, message = xpcall(case.fn, function(m) return tostring(m) end)
     local ms = (os.clock() - start) * 1000
     if ok then
-      passed = passed + 1
       print(string.format("ok    %s: %s (%.0f ms)", file, case.name, ms))
     else
-      failed = failed + 1
       print(string.format("FAIL  %s: %s\n      %s", file, case.name, message))
     end
+    results[#results + 1] = { name = case.name, ok = ok, message = not ok and message or nil, ms = ms }
   end
   if #cases == 0 then
-    failed = failed + 1
-    print(string.format("FAIL  %s: no test(...) cases in this file", file))
+    results[1] = { ok = false, message = "no test(...) cases in this file", ms = 0 }
+    print(string.format("FAIL  %s: %s", file, results[1].message))
   end
-  return passed, failed
+  return results
 end
