@@ -36,7 +36,7 @@ target_link_libraries(tether_runtime PUBLIC tether_runtime_objects PkgConfig::LU
 # Plugins are opened at run time, so building either image builds them too.
 set(builtin_plugins verlet stick pin box_world plane)
 
-add_executable(tether cli/main.cpp cli/options.cpp cli/shard.cpp cli/junit_report.cpp
+add_executable(tether cli/main.cpp cli/options.cpp cli/shard.cpp cli/junit_report.cpp cli/recorder.cpp cli/progress.cpp
   cli/run_command.cpp cli/test_command.cpp cli/plugins_command.cpp)
 add_executable(Tether::tether ALIAS tether)
 target_link_libraries(tether PRIVATE tether_runtime)

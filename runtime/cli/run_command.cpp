@@ -1,6 +1,8 @@
 #include "cli/commands.h"
 #include "cli/json_writer.h"
 #include "cli/options.h"
+#include "cli/progress.h"
+#include "cli/recorder.h"
 #include "lua/lua_host.h"
 
 #include <chrono>
@@ -16,10 +18,11 @@ struct RunOptions {
     long long steps = 600;
     bool json = false;
     lua::Args set;
+    RecordOptions record;
 };
 
 std::vector<Option> run_options(RunOptions *o) {
-    return {
+    std::vector<Option> options = {
         {"--steps", "N", "steps to run after the scene is built (default 600)",
          [o](const std::string &v, std::string *why) {
              return parse_whole(v, 0, 1LL << 40, &o->steps) || (*why = "expected a whole number >= 0", false);
@@ -34,6 +37,8 @@ std::vector<Option> run_options(RunOptions *o) {
         {"--json", nullptr, "print one JSON object of results instead of a summary",
          [o](const std::string &, std::string *) { return o->json = true; }},
     };
+    for (Option &r : record_options(&o->record)) options.push_back(std::move(r));
+    return options;
 }
 
 bool parse(const Arguments &args, RunOptions *o, std::string *error) {
@@ -42,6 +47,8 @@ bool parse(const Arguments &args, RunOptions *o, std::string *error) {
     if (positional.empty()) return *error = "no scene given (tether run SCENE.lua)", false;
     if (positional.size() > 1) return *error = "more than one scene given: " + positional[0] + " and " + positional[1], false;
     o->scene = positional[0];
+    if (o->record.file.empty() && (!o->record.particles.empty() || o->record.every != 1))
+        return *error = "--record-particles and --record-every need --record FILE", false;
     return true;
 }
 
@@ -95,9 +102,25 @@ int run_command(const Arguments &args) {
         std::cerr << "tether run: " << error << "\n";
         return 1;
     }
+    Recorder recorder;
+    if (!o.record.file.empty() && !recorder.open(o.record, *world, &error)) {
+        std::cerr << "tether run: " << error << "\n";
+        return 2;
+    }
     const auto start = std::chrono::steady_clock::now();
-    for (long long i = 0; i < o.steps; ++i) world->step();
+    {
+        Progress progress(o.steps);
+        for (long long i = 0; i < o.steps; ++i) {
+            world->step();
+            if (recorder.active()) recorder.stepped(*world);
+            progress.update(i + 1);
+        }
+    }
     const std::chrono::duration<double, std::milli> elapsed = std::chrono::steady_clock::now() - start;
+    if (recorder.active() && !recorder.close(*world, &error)) {
+        std::cerr << "tether run: " << error << "\n";
+        return 1;
+    }
     const double ms_per_step = o.steps ? elapsed.count() / double(o.steps) : 0;
 
     const Stats s = world->stats();
