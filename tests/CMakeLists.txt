@@ -8,3 +8,4 @@ add_subdirectory(benchmarks)
 
 tether_add_scene_tests(${CMAKE_CURRENT_SOURCE_DIR}/scenes)
 add_subdirectory(cli)
+add_subdirectory(sdk)
