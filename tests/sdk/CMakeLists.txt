@@ -21,3 +21,7 @@ set_tests_properties(sdk/install_round_trip PROPERTIES TIMEOUT 600 ENVIRONMENT
 add_test(NAME sdk/lua_module COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/lua_module_test.py
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(sdk/lua_module PROPERTIES ENVIRONMENT "${environment}")
+
+add_test(NAME sdk/api_docs COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/api_docs_test.py
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(sdk/api_docs PROPERTIES ENVIRONMENT "${environment}")

@@ -1,0 +1,226 @@
+---@meta tether
+-- LuaLS (lua-language-server) annotations for Tether's Lua API, so editors
+-- complete and type-check scenes. Not run: add this folder to the workspace
+-- library, e.g. in .luarc.json:
+--   { "workspace.library": ["<tether source>/docs"], "runtime.version": "Lua 5.4" }
+-- docs/lua-api.md is the reference; tests/sdk/api_docs_test.py checks that
+-- both name every function the module has.
+
+---A position or direction: `{x, y, z}` or `{x = .., y = .., z = ..}`.
+---@alias tether.Vec3 number[]|{x: number, y: number, z: number}
+
+---@class tether.WorldParams
+---@field gravity? tether.Vec3 m/s², default {0, -9.81, 0}
+---@field dt? number time step in s, [1e-7, 1], default 1/60
+---@field iterations? integer relaxation passes per step, [1, 100000], default 8
+---@field integrator? string integrator kind, default "verlet"
+---@field damping? number verlet: fraction of the velocity removed each step, [0, 1], default 0
+---@field [string] any the chosen integrator's other settings
+
+---@class tether.ParticleParams
+---@field pos tether.Vec3 position, m (required)
+---@field mass? number kg, [0, 1e30], default 1; 0 = immovable
+
+---@class tether.GroupParams
+---@field iterations integer relaxation passes per step for the group's constraints, [1, 100000]
+
+---@class tether.ConstraintParams
+---@field group? tether.Group a group of the same world; default: the world's pass count
+---@field [string] any the kind's parameters (`tether plugins`)
+
+---@class tether.StickOptions
+---@field rest? number rest length, m, >= 0; default: the particles' distance now
+---@field approx? boolean Jakobsen's square-root approximation, default false
+---@field group? tether.Group
+
+---@class tether.StickParams: tether.StickOptions
+---@field a tether.Particle
+---@field b tether.Particle
+
+---@class tether.PinParams
+---@field p tether.Particle the pinned particle
+---@field at? tether.Vec3 where to hold it; default: where it is now
+---@field group? tether.Group
+
+---@class tether.PlaneParams
+---@field normal? tether.Vec3 the allowed side's direction (normalised), default {0, 1, 0}
+---@field offset? number signed distance from the origin along normal, default 0
+
+---@class tether.BoxWorldParams
+---@field min? tether.Vec3 lower corner, default {-10, -10, -10}
+---@field max? tether.Vec3 upper corner, default {10, 10, 10}
+
+---A particle of one world.
+---@class tether.Particle
+---@field index integer 1-based index: w:particle_at(p.index) == p
+
+---A constraint group with its own pass count.
+---@class tether.Group
+
+---A constraint or collider item, for w:set.
+---@class tether.Item
+
+---@class tether.Stats
+---@field steps integer
+---@field time number steps * dt, s
+---@field particles integer
+---@field constraints table<string, integer> count per constraint kind
+---@field colliders table<string, integer> count per collider kind
+---@field inert_constraints integer constraints whose particles are all immovable
+---@field max_stretch number largest relative constraint error
+---@field rms_stretch number RMS relative constraint error
+---@field kinetic_energy number J
+---@field potential_energy number J
+---@field has_nan boolean
+---@field counters table<string, integer> "kind.counter" -> total
+---@field contacts integer contacts found in the last step
+---@field max_penetration number m
+
+---@class tether.World
+local World = {}
+
+---Adds a particle.
+---@param params tether.ParticleParams
+---@return tether.Particle
+function World:particle(params) end
+
+---Creates a constraint group with its own pass count.
+---@param params tether.GroupParams
+---@return tether.Group
+function World:group(params) end
+
+---Adds an item of a constraint or collider kind.
+---@param kind string
+---@param params? table
+---@return tether.Item
+---@overload fun(self: tether.World, kind: "stick", params: tether.StickParams): tether.Item
+---@overload fun(self: tether.World, kind: "pin", params: tether.PinParams): tether.Item
+---@overload fun(self: tether.World, kind: "plane", params?: tether.PlaneParams): tether.Item
+---@overload fun(self: tether.World, kind: "box_world", params?: tether.BoxWorldParams): tether.Item
+---@overload fun(self: tether.World, kind: string, params: tether.ConstraintParams): tether.Item
+function World:add(kind, params) end
+
+---`w:add("stick", {a = a, b = b, ...})`.
+---@param a tether.Particle
+---@param b tether.Particle
+---@param options? tether.StickOptions
+---@return tether.Item
+function World:stick(a, b, options) end
+
+---Changes parameters of an existing item (not its particles).
+---@param item tether.Item
+---@param params table
+function World:set(item, params) end
+
+---Runs n steps (default 1).
+---@param n? integer >= 0
+function World:step(n) end
+
+---@param p tether.Particle
+---@return number x
+---@return number y
+---@return number z
+function World:pos(p) end
+
+---Moves the position only; the move becomes velocity in the next step.
+---@param p tether.Particle
+---@param x number
+---@param y number
+---@param z number
+function World:set_pos(p, x, y, z) end
+
+---(x - x_prev) / dt.
+---@param p tether.Particle
+---@return number vx
+---@return number vy
+---@return number vz
+function World:vel(p) end
+
+---Places the previous position one step behind.
+---@param p tether.Particle
+---@param vx number
+---@param vy number
+---@param vz number
+function World:set_vel(p, vx, vy, vz) end
+
+---The mass, 0 for an immovable particle.
+---@param p tether.Particle
+---@return number
+function World:mass(p) end
+
+---The number of particles.
+---@return integer
+function World:count() end
+
+---The i-th particle (1 .. count), in creation order.
+---@param i integer
+---@return tether.Particle
+function World:particle_at(i) end
+
+---What `tether run --json` reports, now.
+---@return tether.Stats
+function World:stats() end
+
+---@class tetherlib
+---@field args table<string, string|number|boolean> `--set key=value` pairs under `tether run`
+---@field version string
+tether = {}
+
+---Creates a world.
+---@param params? tether.WorldParams
+---@return tether.World
+function tether.world(params) end
+
+---Runs a scene file with tether.args = args; returns the world it returned, else the last it created.
+---@param path string
+---@param args? table<string, any>
+---@return tether.World
+function tether.load(path, args) end
+
+-- Scene tests: these globals exist in `tether test` only.
+
+---@class tether.Expect
+local Expect = {}
+---@param expected number
+---@param tolerance number
+---@return tether.Expect
+function Expect:near(expected, tolerance) end
+---@param bound number
+---@return tether.Expect
+function Expect:lt(bound) end
+---@param bound number
+---@return tether.Expect
+function Expect:le(bound) end
+---@param bound number
+---@return tether.Expect
+function Expect:gt(bound) end
+---@param bound number
+---@return tether.Expect
+function Expect:ge(bound) end
+---@param expected any
+---@return tether.Expect
+function Expect:eq(expected) end
+---@return tether.Expect
+function Expect:is_true() end
+---@return tether.Expect
+function Expect:is_false() end
+---@return tether.Expect
+function Expect:finite() end
+
+---Declares a test case.
+---@param name string
+---@param fn fun()
+function test(name, fn) end
+
+---@param value any
+---@param label? string
+---@return tether.Expect
+function expect(value, label) end
+
+---Checks that fn raises an error (containing text, if given); returns the message.
+---@param fn fun()
+---@param text? string
+---@return string
+function expect_error(fn, text) end
+
+return tether
