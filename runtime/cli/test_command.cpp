@@ -26,7 +26,7 @@ std::vector<Option> test_options(TestOptions *o) {
     return {
         {"--junit", "FILE.xml", "also write the results as JUnit XML",
          [o](const std::string &v, std::string *) { return o->junit = v, true; }},
-        {"--shard", "I/N", "run only the I-th of N deterministic pieces of the files (1 <= I <= N)",
+        {"--shard", "I/N", "run only piece I of N deterministic pieces of the files (0 <= I < N)",
          [o](const std::string &v, std::string *why) { return parse_shard(v, &o->shard, why); }},
     };
 }

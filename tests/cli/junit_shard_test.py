@@ -90,13 +90,13 @@ class Shards(unittest.TestCase):
         files = [s.get("name") for s in whole.findall("testsuite")]
         for count in (2, 3, len(files) + 3):
             seen, sizes = [], []
-            for index in range(1, count + 1):
+            for index in range(count):
                 run, root = tether_test(SCENES, "--shard", "%d/%d" % (index, count))
                 self.assertEqual(run.returncode, 0, run.stdout)  # an empty shard passes too
                 check_counts(self, root)
                 mine = [s.get("name") for s in root.findall("testsuite")]
-                # Round robin over the sorted files: file k goes to shard k mod N + 1.
-                self.assertEqual(mine, files[index - 1::count])
+                # Round robin over the sorted files: file k goes to shard k mod N.
+                self.assertEqual(mine, files[index::count])
                 self.assertIn("shard %d/%d: %d of %d files" % (index, count, len(mine), len(files)), run.stdout)
                 sizes.append(len(mine))
                 seen += cases(root)
@@ -105,8 +105,8 @@ class Shards(unittest.TestCase):
             self.assertLessEqual(max(sizes) - min(sizes), 1)
 
     def test_bad_shards_are_refused(self):
-        for shard, why in [("0/3", "1 <= I <= N"), ("4/3", "shard index 4 is past the shard count"),
-                           ("1", "expected I/N"), ("a/b", "expected I/N"), ("1/0", "expected I/N")]:
+        for shard, why in [("3/3", "shard index 3 is not below the shard count"), ("-1/3", "0 <= I < N"),
+                           ("1", "expected I/N"), ("a/b", "expected I/N"), ("0/0", "expected I/N")]:
             run = subprocess.run([TETHER, "test", SCENES, "--shard", shard], capture_output=True, text=True, errors="replace")
             self.assertEqual(run.returncode, 2, shard)
             self.assertIn("--shard %s: " % shard, run.stderr)
