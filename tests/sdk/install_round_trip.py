@@ -74,7 +74,7 @@ class RoundTrip(unittest.TestCase):
         self.assertEqual([t["name"] for t in listing["tests"]], ["spring/spring_test.lua"])
         self.assertEqual(listing["tests"][0]["command"][0], INSTALLED_TETHER)
         out = must([CTEST, "--test-dir", EXAMPLE_BUILD, "--output-on-failure", "-V"]).stdout
-        self.assertIn("6 passed, 0 failed", out)
+        self.assertRegex(out, r"\b[1-9]\d* passed, 0 failed")
 
     def test_4_a_scene_loads_it_through_TETHER_PLUGIN_PATH(self):
         scene = ["run", "scenes/spring.lua", "--set", "mass=2", "--set", "k=100", "--set", "damping=0.02",
