@@ -8,3 +8,5 @@ add_subdirectory(benchmarks)
 add_subdirectory(bench)
 
 tether_add_scene_tests(${CMAKE_CURRENT_SOURCE_DIR}/scenes)
+add_subdirectory(cli)
+add_subdirectory(sdk)

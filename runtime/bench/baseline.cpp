@@ -1,3 +1,4 @@
+#include "layout/layout.h"
 #include "bench/baseline.h"
 
 #include "bench/reference_cloth_loop.h"
@@ -47,7 +48,7 @@ ClothScene load_cloth(PluginCatalog &catalog, int n, int iterations, bool approx
     s.host = std::make_unique<lua::LuaHost>(
         catalog, lua::Args{{"n", std::to_string(n)}, {"iterations", std::to_string(iterations)},
                            {"approx", approx ? "true" : "false"}});
-    s.world = s.host->run_scene(lua::script_library_dir() + "/../cloth.lua", error);
+    s.world = s.host->run_scene((layout::script_library_dir().parent_path() / "cloth.lua").string(), error);
     return s;
 }
 

@@ -2,6 +2,7 @@
 // reported as time per simulated second against its error, with each
 // problem's Pareto front; plus the runtime against a plain loop of the
 // reference cloth, and the cost per projection of each solver path.
+#include "layout/layout.h"
 #include "bench/baseline.h"
 #include "bench/pareto.h"
 #include "bench/problem_run.h"
@@ -27,7 +28,7 @@ struct BenchOptions {
     bool quick = false;
     std::vector<std::string> only;
     std::string out = "bench-out";
-    std::string problems = lua::script_library_dir() + "/../bench";
+    std::string problems = (layout::script_library_dir().parent_path() / "bench").string();
     long long shard = 0, shards = 1;
 };
 

@@ -1,6 +1,8 @@
 #include "cli/commands.h"
 #include "cli/json_writer.h"
 #include "cli/options.h"
+#include "cli/progress.h"
+#include "cli/recorder.h"
 #include "lua/lua_host.h"
 
 #include <chrono>
@@ -21,6 +23,7 @@ struct RunOptions {
     lua::Args set;
     lua::Args world;
     bool profile = false;
+    RecordOptions record;
 };
 
 struct ProfileRow {
@@ -65,7 +68,7 @@ bool take_pair(const std::string &v, lua::Args *into, std::string *why) {
 }
 
 std::vector<Option> run_options(RunOptions *o) {
-    return {
+    std::vector<Option> options = {
         {"--steps", "N", "steps to run after the scene is built (default 600)",
          [o](const std::string &v, std::string *why) {
              return parse_whole(v, 0, 1LL << 40, &o->steps) || (*why = "expected a whole number >= 0", false);
@@ -94,6 +97,8 @@ std::vector<Option> run_options(RunOptions *o) {
         {"--json", nullptr, "print one JSON object of results instead of a summary",
          [o](const std::string &, std::string *) { return o->json = true; }},
     };
+    for (Option &r : record_options(&o->record)) options.push_back(std::move(r));
+    return options;
 }
 
 bool parse(const Arguments &args, RunOptions *o, std::string *error) {
@@ -102,6 +107,8 @@ bool parse(const Arguments &args, RunOptions *o, std::string *error) {
     if (positional.empty()) return *error = "no scene given (tether run SCENE.lua)", false;
     if (positional.size() > 1) return *error = "more than one scene given: " + positional[0] + " and " + positional[1], false;
     o->scene = positional[0];
+    if (o->record.file.empty() && (!o->record.particles.empty() || o->record.every != 1))
+        return *error = "--record-particles and --record-every need --record FILE", false;
     return true;
 }
 
@@ -171,10 +178,26 @@ int run_command(const Arguments &args) {
     if (o.solver || o.threads)
         world->set_solver(o.solver.value_or(world->settings().solver), o.threads.value_or(world->settings().threads));
     if (o.profile) world->enable_profile();
+    Recorder recorder;
+    if (!o.record.file.empty() && !recorder.open(o.record, *world, &error)) {
+        std::cerr << "tether run: " << error << "\n";
+        return 2;
+    }
     const auto start = std::chrono::steady_clock::now();
     long long taken = 0;
-    while (taken < o.steps && world->step()) ++taken;
+    {
+        Progress progress(o.steps);
+        while (taken < o.steps && world->step()) {
+            ++taken;
+            if (recorder.active()) recorder.stepped(*world);
+            progress.update(taken);
+        }
+    }
     const std::chrono::duration<double, std::milli> elapsed = std::chrono::steady_clock::now() - start;
+    if (recorder.active() && !recorder.close(*world, &error)) {
+        std::cerr << "tether run: " << error << "\n";
+        return 1;
+    }
     const double ms_per_step = taken ? elapsed.count() / double(taken) : 0;
 
     const Stats s = world->stats();
