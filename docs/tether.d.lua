@@ -13,8 +13,13 @@
 ---@field gravity? tether.Vec3 m/s², default {0, -9.81, 0}
 ---@field dt? number time step in s, [1e-7, 1], default 1/60
 ---@field iterations? integer relaxation passes per step, [1, 100000], default 8
----@field integrator? string integrator kind, default "verlet"
+---@field integrator? string integrator kind, default "verlet"; "xpbd" substeps
+---@field solver? "gauss_seidel"|"coloured"|"coloured_scalar" default "gauss_seidel"
+---@field threads? integer threads for the coloured solver, [1, 256], default 1
+---@field watchdog? boolean stop a diverging world with a report, default true
 ---@field damping? number verlet: fraction of the velocity removed each step, [0, 1], default 0
+---@field substeps? integer xpbd: substeps per step, default 8
+---@field passes? integer xpbd: relaxation passes per substep, default 1
 ---@field [string] any the chosen integrator's other settings
 
 ---@class tether.ParticleParams
@@ -31,6 +36,8 @@
 ---@class tether.StickOptions
 ---@field rest? number rest length, m, >= 0; default: the particles' distance now
 ---@field approx? boolean Jakobsen's square-root approximation, default false
+---@field compliance? number m/N (XPBD), default 0 = rigid
+---@field shake? boolean project along the start-of-step direction (SHAKE), default false
 ---@field group? tether.Group
 
 ---@class tether.StickParams: tether.StickOptions
@@ -75,6 +82,7 @@
 ---@field counters table<string, integer> "kind.counter" -> total
 ---@field contacts integer contacts found in the last step
 ---@field max_penetration number m
+---@field diverged? string the watchdog's message, once it stopped the world
 
 ---@class tether.World
 local World = {}
@@ -160,6 +168,10 @@ function World:particle_at(i) end
 ---What `tether run --json` reports, now.
 ---@return tether.Stats
 function World:stats() end
+
+---16 hex digits over every position and previous position: equal means bit-identical.
+---@return string
+function World:state_hash() end
 
 ---@class tetherlib
 ---@field args table<string, string|number|boolean> `--set key=value` pairs under `tether run`

@@ -32,7 +32,7 @@ class BuiltinSchemas(unittest.TestCase):
         builtin = os.path.normpath(os.path.join(os.path.dirname(TETHER), "..", "lib", "tether", "plugins"))
         self.assertEqual(self.listing["directories"], [builtin])
         self.assertEqual({n: k["category"] for n, k in self.kinds.items()},
-                         {"verlet": "integrator", "stick": "constraint", "pin": "constraint",
+                         {"verlet": "integrator", "xpbd": "integrator", "stick": "constraint", "pin": "constraint",
                           "box_world": "collider", "plane": "collider"})
         for plugin in self.listing["plugins"]:
             self.assertIsNone(plugin["refused"])
@@ -41,7 +41,7 @@ class BuiltinSchemas(unittest.TestCase):
 
     def test_parameters_carry_type_default_range_and_doc(self):
         stick = {p["name"]: p for p in self.kinds["stick"]["params"]}
-        self.assertEqual(list(stick), ["a", "b", "rest", "approx"])
+        self.assertEqual(list(stick), ["a", "b", "rest", "approx", "compliance", "shake"])
         self.assertEqual((stick["a"]["type"], stick["a"]["required"], stick["a"]["default"]), ("particle", True, None))
         self.assertEqual((stick["rest"]["derived"], stick["rest"]["default"], stick["rest"]["min"]), (True, None, 0))
         self.assertEqual((stick["approx"]["type"], stick["approx"]["default"]), ("bool", False))
