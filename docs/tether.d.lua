@@ -17,6 +17,9 @@
 ---@field solver? "gauss_seidel"|"coloured"|"coloured_scalar" default "gauss_seidel"
 ---@field threads? integer threads for the coloured solver, [1, 256], default 1
 ---@field watchdog? boolean stop a diverging world with a report, default true
+---@field sleep? boolean let islands at rest sleep, default false
+---@field sleep_speed? number m/s below which an island is at rest, default 0.02
+---@field sleep_steps? integer steps at rest before it sleeps, default 60
 ---@field damping? number verlet: fraction of the velocity removed each step, [0, 1], default 0
 ---@field substeps? integer xpbd: substeps per step, default 8
 ---@field passes? integer xpbd: relaxation passes per substep, default 1
@@ -83,6 +86,9 @@
 ---@field contacts integer contacts found in the last step
 ---@field max_penetration number m
 ---@field diverged? string the watchdog's message, once it stopped the world
+---@field islands integer islands of movable particles (sleep = true)
+---@field sleeping_islands integer
+---@field island_steps_skipped integer
 
 ---@class tether.World
 local World = {}

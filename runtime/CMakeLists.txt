@@ -16,6 +16,7 @@ add_library(tether_runtime_objects OBJECT
   core/thread_pool.cpp
   core/watchdog.cpp
   core/contacts.cpp
+  core/islands.cpp
   core/world.cpp
   plugins/plugin_catalog.cpp
   lua/lua_schema.cpp

@@ -132,6 +132,8 @@ void print_json(const RunOptions &o, const std::string &divergence, const std::v
     for (const auto &[name, n] : s.counters) j.key(name).value((unsigned long long)n);
     j.end();
     j.key("contacts").value(s.contacts).key("max_penetration").value(s.max_penetration);
+    j.key("islands").value(s.islands).key("sleeping_islands").value(s.sleeping_islands);
+    j.key("island_steps_skipped").value((unsigned long long)s.island_steps_skipped);
     j.key("diverged");
     if (divergence.empty()) j.raw_null();
     else j.value(divergence);

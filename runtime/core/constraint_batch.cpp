@@ -27,6 +27,18 @@ uint32_t ConstraintBatch::add(const void *record, const std::vector<uint32_t> &p
     return id;
 }
 
+void ConstraintBatch::refresh_inert(const std::vector<float> &inv_mass) {
+    for (uint32_t slot = 0; slot < size(); ++slot) {
+        bool inert = per_item_ > 0;
+        for (uint32_t k = 0; k < per_item_; ++k) inert &= inv_mass[particles_[size_t(slot) * per_item_ + k]] == 0;
+        if (inert != bool(inert_of_slot_[slot])) {
+            inert_ += inert ? 1 : uint32_t(-1);
+            inert_of_slot_[slot] = inert;
+            dirty_ = true;
+        }
+    }
+}
+
 void ConstraintBatch::reorder(const std::vector<uint32_t> &order) {
     const size_t size = kind_->item_size, n = order.size();
     std::vector<std::byte> bytes(bytes_.size());

@@ -41,6 +41,14 @@ public:
     uint32_t inert() const { return inert_; }
     uint32_t active() const { return size() - inert_; }
 
+    // Recomputes which items are inert from the particles' inverse masses now
+    // (sleeping islands come and go); reorders at the next prepare() if any changed.
+    void refresh_inert(const std::vector<float> &inv_mass);
+
+    // Each slot's particles, per_item() of them, in slot order.
+    const std::vector<uint32_t> &particles() const { return particles_; }
+    uint32_t per_item() const { return per_item_; }
+
     // Reorders for the given per-group pass counts and solver; cheap when nothing changed.
     void prepare(const std::vector<uint32_t> &group_passes, bool groups_changed, Solver solver,
                  uint32_t particle_count);

@@ -30,7 +30,33 @@ World::~World() {
 }
 
 uint32_t World::add_particle(const float pos[3], float inverse_mass) {
+    islands_dirty_ = true;
     return particles_.add(pos[0], pos[1], pos[2], inverse_mass);
+}
+
+void World::refresh_inert() {
+    for (ConstraintBatch &b : constraints_) b.refresh_inert(particles_.inv_mass);
+}
+
+void World::wake(uint32_t particle) {
+    if (islands_.wake(particles_, particle)) refresh_inert();
+}
+
+void World::wake_all() {
+    if (islands_.wake_all(particles_)) refresh_inert();
+}
+
+// An awake particle in a contact with a sleeping island's wakes it.
+void World::wake_touched() {
+    for (const tether_contact &c : contacts_.list()) {
+        bool awake = false, sleeping = false;
+        for (uint32_t k = 0; k < c.count; ++k) {
+            awake |= particles_.inv_mass[c.particle[k]] > 0;
+            sleeping |= islands_.asleep(c.particle[k]);
+        }
+        if (awake && sleeping)
+            for (uint32_t k = 0; k < c.count; ++k) wake(c.particle[k]);
+    }
 }
 
 uint32_t World::add_group(uint32_t iterations) {
@@ -59,6 +85,9 @@ ConstraintBatch &World::batch_for(const tether_constraint_kind *kind) {
 
 uint32_t World::add_constraint(const tether_constraint_kind *kind, const void *record,
                                const std::vector<uint32_t> &particles, uint32_t group) {
+    // Islands change: wake them all (masses back) and regroup at the next step.
+    if (islands_.wake_all(particles_)) refresh_inert();
+    islands_dirty_ = true;
     const bool inert = std::all_of(particles.begin(), particles.end(),
                                    [&](uint32_t i) { return particles_.inv_mass[i] == 0; });
     return batch_for(kind).add(record, particles, group, inert);
@@ -92,6 +121,15 @@ uint32_t World::add_collider(const tether_collider_kind *kind, const void *recor
 }
 
 void World::prepare() {
+    if (islands_dirty_ && settings_.sleep.enabled) {
+        if (islands_.wake_all(particles_)) refresh_inert();  // rebuilt from the masses as given
+        std::vector<std::pair<const uint32_t *, size_t>> lists;
+        std::vector<uint32_t> per_item;
+        for (const ConstraintBatch &b : constraints_)
+            lists.push_back({b.particles().data(), b.size()}), per_item.push_back(b.per_item());
+        islands_.rebuild(particles_, lists, per_item);
+    }
+    islands_dirty_ = false;
     for (ConstraintBatch &b : constraints_)
         b.prepare(group_passes_, groups_changed_, settings_.solver, particles_.size());
     if (settings_.threads > 1 && !pool_) pool_ = std::make_unique<ThreadPool>(settings_.threads);
@@ -129,6 +167,10 @@ bool World::step() {
         integrator_->step(&host_calls_, this, &view_, integrator_settings_.data(), &s);
     }
     ++steps_;
+    if (settings_.sleep.enabled) {
+        wake_touched();
+        if (islands_.settle(particles_, settings_.sleep, settings_.dt)) refresh_inert();
+    }
     if (settings_.watchdog) {
         StageTimer timer(profile_.get(), &watchdog_, "watchdog", "");
         Divergence d;
@@ -301,6 +343,9 @@ Stats World::stats() {
         st.potential_energy -= m * (g[0] * p.x[i] + g[1] * p.y[i] + g[2] * p.z[i]);
     }
     st.has_nan |= !std::isfinite(st.max_stretch) || !std::isfinite(st.rms_stretch);
+    st.islands = islands_.count();
+    st.sleeping_islands = islands_.sleeping();
+    st.island_steps_skipped = islands_.steps_skipped();
     st.contacts = contacts_.size();
     st.max_penetration = contacts_.max_penetration(view_);
     return st;

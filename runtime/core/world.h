@@ -5,6 +5,7 @@
 // relaxation passes over constraint kinds, contacts and colliders.
 #include "core/constraint_batch.h"
 #include "core/contacts.h"
+#include "core/islands.h"
 #include "core/particles.h"
 #include "core/profile.h"
 #include "core/thread_pool.h"
@@ -37,6 +38,7 @@ struct WorldSettings {
     Solver solver = Solver::gauss_seidel;
     uint32_t threads = 1;     // used by the coloured solver
     bool watchdog = true;     // stop and report when the state diverges
+    SleepSettings sleep;
 };
 
 // A solver by name (see solver_names); false for anything else.
@@ -57,6 +59,8 @@ struct Stats {
     bool has_nan = false;
     size_t contacts = 0;
     double max_penetration = 0;
+    uint32_t islands = 0, sleeping_islands = 0;
+    uint64_t island_steps_skipped = 0;
 };
 
 class World : public tether_world {
@@ -68,6 +72,12 @@ public:
     World &operator=(const World &) = delete;
 
     Particles &particles() { return particles_; }
+
+    // A script moved a particle or changed a constraint on it: its island wakes.
+    void wake(uint32_t particle);
+    void wake_all();  // a world piece moved: anything may be touched
+    // Inverse mass as the scene gave it, whether or not its island sleeps.
+    float inv_mass(uint32_t particle) const { return islands_.awake_inv_mass(particles_, particle); }
     const WorldSettings &settings() const { return settings_; }
     const char *integrator_name() const { return integrator_->name; }
 
@@ -135,6 +145,11 @@ private:
     uint64_t steps_ = 0;
     std::unique_ptr<ThreadPool> pool_;
     std::unique_ptr<Profile> profile_;
+    void refresh_inert();
+    void wake_touched();
+
+    Islands islands_;
+    bool islands_dirty_ = true;
     Watchdog watchdog_;
     std::optional<Divergence> divergence_;
     std::string divergence_kind_;

@@ -19,6 +19,9 @@ struct WorldRecord {
     float iterations;
     float threads;
     uint32_t watchdog;
+    uint32_t sleep;
+    float sleep_speed;
+    float sleep_steps;
 };
 constexpr tether_param world_params[] = {
     {"gravity", TETHER_VEC3, offsetof(WorldRecord, gravity), 0, TETHER_DERIVED, -1e6, 1e6,
@@ -30,6 +33,12 @@ constexpr tether_param world_params[] = {
      "threads for the coloured solver (a whole number)"},
     {"watchdog", TETHER_BOOL, offsetof(WorldRecord, watchdog), 0, 1, 0, 1,
      "stop with a report when positions stop being finite or the kinetic energy runs away"},
+    {"sleep", TETHER_BOOL, offsetof(WorldRecord, sleep), 0, 0, 0, 1,
+     "let islands at rest sleep: not integrated, projected or moved by contacts until woken"},
+    {"sleep_speed", TETHER_NUMBER, offsetof(WorldRecord, sleep_speed), 0, 0.02, 0, 1e6,
+     "m/s: an island whose particles all move slower than this is at rest"},
+    {"sleep_steps", TETHER_NUMBER, offsetof(WorldRecord, sleep_steps), 0, 60, 1, 1e9,
+     "steps at rest in a row before an island sleeps (a whole number)"},
 };
 
 struct ParticleRecord {
@@ -170,7 +179,16 @@ int w_set(lua_State *L) {
     read_schema(L, 3, read);
     run_init(L, what.c_str(), kind->init(), w.world->particles().view(), changed.data());
     std::copy(changed.begin(), changed.end(), record);
-    if (kind->collider()) w.world->collider_changed(kind->collider());
+    if (kind->collider()) {
+        w.world->collider_changed(kind->collider());
+        w.world->wake_all();
+    }
+    for (uint32_t k = 0; k < kind->param_count(); ++k)  // a moved pin wakes what it holds
+        if (kind->params()[k].type == TETHER_PARTICLE) {
+            uint32_t particle;
+            std::memcpy(&particle, record + kind->params()[k].offset, 4);
+            w.world->wake(particle);
+        }
     return 0;
 }
 
@@ -211,6 +229,7 @@ int w_set_pos(lua_State *L) {
     const uint32_t i = check_particle(L, 2, w, "w:set_pos");
     double v[3];
     check_coordinates(L, "w:set_pos", v);
+    w.world->wake(i);
     Particles &p = w.world->particles();
     p.x[i] = float(v[0]), p.y[i] = float(v[1]), p.z[i] = float(v[2]);
     return 0;
@@ -233,6 +252,7 @@ int w_set_vel(lua_State *L) {
     const uint32_t i = check_particle(L, 2, w, "w:set_vel");
     double v[3];
     check_coordinates(L, "w:set_vel", v);
+    w.world->wake(i);
     Particles &p = w.world->particles();
     const double dt = w.world->settings().dt;
     p.px[i] = float(p.x[i] - v[0] * dt), p.py[i] = float(p.y[i] - v[1] * dt), p.pz[i] = float(p.z[i] - v[2] * dt);
@@ -241,7 +261,7 @@ int w_set_vel(lua_State *L) {
 
 int w_mass(lua_State *L) {
     LuaWorld &w = check_world(L, 1);
-    const float inv = w.world->particles().inv_mass[check_particle(L, 2, w, "w:mass")];
+    const float inv = w.world->inv_mass(check_particle(L, 2, w, "w:mass"));
     lua_pushnumber(L, inv > 0 ? 1.0 / inv : 0.0);
     return 1;
 }
@@ -300,6 +320,12 @@ int w_stats(lua_State *L) {
         lua_setfield(L, -2, name.c_str());
     }
     lua_setfield(L, -2, "counters");
+    lua_pushinteger(L, s.islands);
+    lua_setfield(L, -2, "islands");
+    lua_pushinteger(L, s.sleeping_islands);
+    lua_setfield(L, -2, "sleeping_islands");
+    lua_pushinteger(L, lua_Integer(s.island_steps_skipped));
+    lua_setfield(L, -2, "island_steps_skipped");
     lua_pushinteger(L, lua_Integer(s.contacts));
     lua_setfield(L, -2, "contacts");
     set_number(L, "max_penetration", s.max_penetration);
@@ -468,6 +494,7 @@ int new_world(lua_State *L) {
     ws.solver = solver;
     ws.threads = check_whole(L, "tether.world", "threads", r.threads);
     ws.watchdog = r.watchdog != 0;
+    ws.sleep = {r.sleep != 0, r.sleep_speed, check_whole(L, "tether.world", "sleep_steps", r.sleep_steps)};
     const tether_particles none{};
     run_init(L, "tether.world", kind->init(), none, settings.data());
 
