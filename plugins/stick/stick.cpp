@@ -189,8 +189,9 @@ inline void project_one(tether_particles *p, Stick &c, const tether_step *s) {
 
 #if defined(__AVX2__)
 // Eight independent sticks at once. Where their ends are runs of consecutive
-// particles (a grid's vertical and diagonal sticks, coloured), positions are
-// plain vector loads and stores; otherwise lanes are gathered and scattered.
+// particles (a grid's vertical and diagonal sticks, coloured) or consecutive
+// pairs (its horizontal ones), positions are plain vector loads and stores;
+// otherwise lanes are gathered and scattered.
 // Returns false (nothing done) when a stick of the eight needs the scalar path.
 inline bool project_eight(tether_particles *p, Stick *c) {
     // Transpose the eight 16-byte heads into a, b, r², wa vectors.
@@ -212,11 +213,33 @@ inline bool project_eight(tether_particles *p, Stick *c) {
     const __m256i run_b = _mm256_add_epi32(_mm256_set1_epi32(int(b0)), lanes);
     const bool runs = _mm256_movemask_epi8(_mm256_and_si256(_mm256_cmpeq_epi32(ia, run_a),
                                                             _mm256_cmpeq_epi32(ib, run_b))) == -1;
+    // A grid's horizontal sticks, coloured: (a0, a0+1), (a0+2, a0+3), ... —
+    // sixteen consecutive particles, a in the even lanes and b in the odd.
+    const __m256i pairs_a = _mm256_add_epi32(_mm256_set1_epi32(int(a0)), _mm256_add_epi32(lanes, lanes));
+    const bool pairs = !runs && b0 == a0 + 1 &&
+                       _mm256_movemask_epi8(_mm256_and_si256(
+                           _mm256_cmpeq_epi32(ia, pairs_a),
+                           _mm256_cmpeq_epi32(ib, _mm256_add_epi32(pairs_a, _mm256_set1_epi32(1))))) == -1;
     float *x = p->x, *y = p->y, *z = p->z;
     __m256 xa, ya, za, xb, yb, zb;
+    // Even and odd elements of x[a0 .. a0+15], in stick order: the shuffle
+    // takes them per 128-bit half, the permute puts the halves in order.
+    auto split = [a0](const float *v, __m256 *even, __m256 *odd) {
+        const __m256 lo = _mm256_loadu_ps(v + a0), hi = _mm256_loadu_ps(v + a0 + 8);
+        *even = _mm256_castpd_ps(_mm256_permute4x64_pd(_mm256_castps_pd(_mm256_shuffle_ps(lo, hi, 0x88)), 0xD8));
+        *odd = _mm256_castpd_ps(_mm256_permute4x64_pd(_mm256_castps_pd(_mm256_shuffle_ps(lo, hi, 0xDD)), 0xD8));
+    };
+    auto join = [a0](float *v, __m256 even, __m256 odd) {
+        const __m256 e = _mm256_castpd_ps(_mm256_permute4x64_pd(_mm256_castps_pd(even), 0xD8));
+        const __m256 o = _mm256_castpd_ps(_mm256_permute4x64_pd(_mm256_castps_pd(odd), 0xD8));
+        _mm256_storeu_ps(v + a0, _mm256_unpacklo_ps(e, o));
+        _mm256_storeu_ps(v + a0 + 8, _mm256_unpackhi_ps(e, o));
+    };
     if (runs) {
         xa = _mm256_loadu_ps(x + a0), ya = _mm256_loadu_ps(y + a0), za = _mm256_loadu_ps(z + a0);
         xb = _mm256_loadu_ps(x + b0), yb = _mm256_loadu_ps(y + b0), zb = _mm256_loadu_ps(z + b0);
+    } else if (pairs) {
+        split(x, &xa, &xb), split(y, &ya, &yb), split(z, &za, &zb);
     } else {
         xa = _mm256_i32gather_ps(x, ia, 4), ya = _mm256_i32gather_ps(y, ia, 4), za = _mm256_i32gather_ps(z, ia, 4);
         xb = _mm256_i32gather_ps(x, ib, 4), yb = _mm256_i32gather_ps(y, ib, 4), zb = _mm256_i32gather_ps(z, ib, 4);
@@ -242,6 +265,8 @@ inline bool project_eight(tether_particles *p, Stick *c) {
     if (runs) {
         _mm256_storeu_ps(x + a0, xa), _mm256_storeu_ps(y + a0, ya), _mm256_storeu_ps(z + a0, za);
         _mm256_storeu_ps(x + b0, xb), _mm256_storeu_ps(y + b0, yb), _mm256_storeu_ps(z + b0, zb);
+    } else if (pairs) {
+        join(x, xa, xb), join(y, ya, yb), join(z, za, zb);
     } else {
         alignas(32) float v[6][8];
         _mm256_store_ps(v[0], xa), _mm256_store_ps(v[1], ya), _mm256_store_ps(v[2], za);
