@@ -1,5 +1,7 @@
 // stick: keeps two particles at a fixed distance — Jakobsen's stick
-// constraint, mass-weighted, with the optional square-root approximation.
+// constraint, mass-weighted, with the optional square-root approximation, and
+// optionally projected along the start-of-step direction (SHAKE), which keeps
+// a free body's angular momentum.
 #include <tether/plugin.h>
 
 #include <algorithm>
@@ -14,9 +16,11 @@ struct Stick {
     uint32_t a, b;    // the two particles
     float rest;       // rest length r
     uint32_t approx;  // 1: replace |δ| by its Taylor step around r
+    uint32_t shake;   // 1: move along the start-of-step direction (SHAKE)
     // Filled by init(), so project() reads no masses and divides once:
     float rest_sq;    // r²
     float wa, wb;     // w_a/(w_a+w_b), w_b/(w_a+w_b); 0 when both are immovable
+    uint32_t fallbacks;  // SHAKE projections that had no solution (counter)
 };
 
 // Below this |δ|² (|δ| ≈ 1e-15) the direction a→b is rounding noise; such a
@@ -58,7 +62,41 @@ int init(const tether_particles *p, void *item, char *err, size_t err_size) noex
     const float wa = p->inv_mass[c.a], wb = p->inv_mass[c.b], w = wa + wb;
     c.wa = w > 0 ? wa / w : 0.0f;
     c.wb = w > 0 ? wb / w : 0.0f;
+    c.fallbacks = 0;
     return 0;
+}
+
+// SHAKE: move a and b along the direction d = x*_b − x*_a the stick had at the
+// start of the step (the integrator has just set x* ← x), so that |δ − μd| = r,
+// δ = x_b − x_a. Every correction is then parallel to a line the two particles
+// lay on at the step's start, so the discrete angular momentum Σ m x* × x is
+// unchanged by it (the seed's current direction δ turns the correction ahead
+// of that line and takes ~(ω dt)² of the spin away per step). μ solves
+// |d|² μ² − 2(δ·d) μ + (δ·δ − r²) = 0; the root nearest 0 is
+// q/(p + √(p² − |d|² q)) with p = δ·d, q = δ·δ − r², written so it does not
+// cancel; approx takes the linearised step q/2p, SHAKE's classic iteration,
+// with no square root. Returns false when the start direction cannot reach r
+// (no real root, or the stick turned by 90° or more in one step): the caller
+// then takes the seed's step and counts it.
+inline bool project_along_start(float *__restrict x, float *__restrict y, float *__restrict z,
+                                const float *__restrict px, const float *__restrict py,
+                                const float *__restrict pz, const Stick &c, float dx, float dy, float dz,
+                                float d2) {
+    const float ex = px[c.b] - px[c.a], ey = py[c.b] - py[c.a], ez = pz[c.b] - pz[c.a];
+    const float a = length_sq(ex, ey, ez);
+    const float p = dx * ex + dy * ey + dz * ez;
+    const float q = d2 - c.rest_sq;
+    const float disc = p * p - a * q;
+    if (!(a > kCoincidentSq && p > 0.0f && disc >= 0.0f)) return false;
+    const float mu = c.approx ? q / (2.0f * p) : q / (p + std::sqrt(disc));
+    const float sa = c.wa * mu, sb = c.wb * mu;
+    x[c.a] += sa * ex;
+    y[c.a] += sa * ey;
+    z[c.a] += sa * ez;
+    x[c.b] -= sb * ex;
+    y[c.b] -= sb * ey;
+    z[c.b] -= sb * ez;
+    return true;
 }
 
 // Gauss–Seidel: each stick sees the positions its predecessors left. With
@@ -69,11 +107,17 @@ void project(tether_particles *p, void *items, uint32_t count, const tether_step
     float *__restrict x = p->x;
     float *__restrict y = p->y;
     float *__restrict z = p->z;
-    const Stick *__restrict sticks = static_cast<const Stick *>(items);
+    Stick *__restrict sticks = static_cast<Stick *>(items);
     for (uint32_t i = 0; i < count; ++i) {
-        const Stick &c = sticks[i];
+        Stick &c = sticks[i];
         const float dx = x[c.b] - x[c.a], dy = y[c.b] - y[c.a], dz = z[c.b] - z[c.a];
         const float d2 = length_sq(dx, dy, dz);
+        // A batch is all one mode in practice (a cloth, a body), so this
+        // branch is predicted and the seed's loop below is unchanged.
+        if (c.shake) {
+            if (project_along_start(x, y, z, p->px, p->py, p->pz, c, dx, dy, dz, d2)) continue;
+            ++c.fallbacks;
+        }
         // |δ| ≈ (r² + δ·δ)/(2r) turns s into 1 − 2r²/(δ·δ + r²), written here as
         // (δ·δ − r²)/(δ·δ + r²): the same value, without cancelling 1 − (≈1), and
         // exactly 0 at rest. For r = 0 both forms give s = 1, as the exact step does.
@@ -113,7 +157,16 @@ constexpr tether_param kParams[] = {
      "rest length; default: the particles' distance when the stick is added"},
     {"approx", TETHER_BOOL, offsetof(Stick, approx), 0, 0, 0, 1,
      "use the square-root approximation (one division, no square root)"},
+    {"shake", TETHER_BOOL, offsetof(Stick, shake), 0, 0, 0, 1,
+     "project along the start-of-step direction (SHAKE): keeps a free body's angular momentum"},
 };
+
+constexpr const char *kCounterNames[] = {"shake_fallbacks", nullptr};
+
+void counters(const void *items, uint32_t count, uint64_t *totals) noexcept {
+    const Stick *sticks = static_cast<const Stick *>(items);
+    for (uint32_t i = 0; i < count; ++i) totals[0] += sticks[i].fallbacks;
+}
 
 constexpr tether_constraint_kind kStick = {
     .size = sizeof(tether_constraint_kind),
@@ -125,6 +178,8 @@ constexpr tether_constraint_kind kStick = {
     .init = init,
     .project = project,
     .residual = residual,
+    .counter_names = kCounterNames,
+    .counters = counters,
 };
 
 int register_stick(const tether_registry *r) { return r->constraint(r->host, &kStick); }

@@ -193,11 +193,19 @@ class Items {
     std::vector<unsigned char> bytes_;
 };
 
-// Calls a constraint's project() on all of items, in pass 0.
-inline void project(const tether_constraint_kind &kind, Particles &p, Items &items) {
+// Calls a constraint's project() on all of items, in the given step and
+// pass (a soft pin needs dt), or in pass 0 of an empty step.
+inline void project(const tether_constraint_kind &kind, Particles &p, Items &items, const tether_step &step = {}) {
     tether_particles view = p.view();
-    const tether_step step{};
     kind.project(&view, items.data(), items.count(), &step);
+}
+
+// The totals of a kind's counters over all of items, in counter_names order.
+inline std::vector<uint64_t> counters(const tether_constraint_kind &kind, Items &items) {
+    std::vector<uint64_t> totals;
+    for (const char *const *name = kind.counter_names; name && *name; ++name) totals.push_back(0);
+    if (kind.counters) kind.counters(items.data(), items.count(), totals.data());
+    return totals;
 }
 
 // Calls a collider's project() on all of items, in pass 0; these colliders keep no state.

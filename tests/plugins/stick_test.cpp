@@ -1,6 +1,7 @@
 // What the stick plugin promises: a mass-weighted projection toward the rest
 // length, exact or with the square-root approximation, that never makes NaN
-// and never moves an immovable particle.
+// and never moves an immovable particle; with shake, along the direction the
+// stick had at the start of the step, which keeps angular momentum.
 #include "plugin_fixture.h"
 
 #include <gtest/gtest.h>
@@ -265,6 +266,104 @@ TEST(Stick, InitRefusesBadItemsWithAMessage) {
     EXPECT_NE(refused(1, 1, kDerived, false).find("same particle"), std::string::npos);
     EXPECT_NE(refused(0, 1, 1e20, true).find("too large"), std::string::npos);
     EXPECT_EQ(refused(0, 1, 1e19, true), "");
+}
+
+// ---- shake: along the start-of-step direction ----------------------------
+
+// A stick of rest length 1 that lay along x at the start of the step (x*)
+// and has since turned and stretched (x), with masses 1 and 1/w_b.
+struct TurnedStick {
+    TurnedStick(bool approx, float wb = 1) {
+        p.place(0, {0, 0, 0});
+        p.place(1, {1, 0, 0}, wb);
+        items.set("a", 0).set("b", 1).set("approx", approx).set("shake", true);
+        error = items.init(stick().init, p.view());
+        p.x[0] = -0.02f, p.y[0] = -0.05f, p.z[0] = 0.01f;  // the integrator's prediction
+        p.x[1] = 1.03f, p.y[1] = 0.12f, p.z[1] = -0.02f;
+    }
+    void project() { tether_test::project(stick(), p, items); }
+    // Σ m x* × x: the discrete angular momentum (times dt) that Verlet keeps.
+    std::array<double, 3> momentum() const {
+        std::array<double, 3> l{};
+        for (uint32_t i = 0; i < 2; ++i) {
+            const double m = 1.0 / p.inv_mass[i];
+            l[0] += m * (double(p.py[i]) * p.z[i] - double(p.pz[i]) * p.y[i]);
+            l[1] += m * (double(p.pz[i]) * p.x[i] - double(p.px[i]) * p.z[i]);
+            l[2] += m * (double(p.px[i]) * p.y[i] - double(p.py[i]) * p.x[i]);
+        }
+        return l;
+    }
+
+    Particles p{2};
+    Items items{stick()};
+    std::string error;
+};
+
+TEST(StickShake, ExactStepReachesTheRestLengthMovingOnlyAlongTheStartDirection) {
+    TurnedStick s(false);
+    ASSERT_EQ(s.error, "");
+    const Vec3 a = s.p.pos(0), b = s.p.pos(1);
+    s.project();
+    EXPECT_NEAR(distance(s.p, 0, 1), 1.0f, 1e-6f);
+    // The start direction is x, so y and z are not touched at all.
+    EXPECT_EQ(s.p.y[0], a[1]);
+    EXPECT_EQ(s.p.z[0], a[2]);
+    EXPECT_EQ(s.p.y[1], b[1]);
+    EXPECT_EQ(s.p.z[1], b[2]);
+    EXPECT_EQ(tether_test::counters(stick(), s.items), std::vector<uint64_t>{0});
+}
+
+// The linearised step q/2p lands within O(ε²) and converges over passes.
+TEST(StickShake, ApproximateStepConvergesOverPasses) {
+    TurnedStick s(true);
+    ASSERT_EQ(s.error, "");
+    const float before = std::fabs(distance(s.p, 0, 1) - 1);
+    s.project();
+    const float once = std::fabs(distance(s.p, 0, 1) - 1);
+    EXPECT_LT(once, before * before * 2);
+    s.project();
+    s.project();
+    EXPECT_NEAR(distance(s.p, 0, 1), 1.0f, 1e-6f);
+}
+
+TEST(StickShake, KeepsTheDiscreteAngularMomentumWhereTheSeedsStepDoesNot) {
+    for (bool approx : {false, true}) {
+        SCOPED_TRACE(approx ? "approx" : "exact");
+        TurnedStick shake(approx, 1.0f / 3);  // m_b = 3
+        const auto before = shake.momentum();
+        shake.project();
+        const auto after = shake.momentum();
+        for (int k = 0; k < 3; ++k) EXPECT_NEAR(after[k], before[k], 1e-7) << "axis " << k;
+
+        TurnedStick seed(approx, 1.0f / 3);
+        seed.items.set("shake", false);
+        seed.project();
+        const auto changed = seed.momentum();
+        EXPECT_GT(std::fabs(changed[2] - before[2]), 1e-3);  // the seed's step turns the stick back
+    }
+}
+
+TEST(StickShake, DerivedStickAtRestIsAnExactNoOp) {
+    Particles p(2);
+    p.place(0, {0.3f, -0.2f, 0.9f});
+    p.place(1, {1.1f, 0.4f, -0.3f});
+    Items items(stick());
+    items.set("a", 0).set("b", 1).set("shake", true);
+    ASSERT_EQ(items.init(stick().init, p.view()), "");
+    tether_test::project(stick(), p, items);
+    EXPECT_EQ(p.pos(0), (Vec3{0.3f, -0.2f, 0.9f}));
+    EXPECT_EQ(p.pos(1), (Vec3{1.1f, 0.4f, -0.3f}));
+}
+
+// Turned by more than 90° in one step: no move along x reaches the rest
+// length, so the seed's step is taken (and still lands on it) and counted.
+TEST(StickShake, FallsBackToTheSeedsStepWhenTheStartDirectionCannotReachAndCountsIt) {
+    TurnedStick s(false);
+    s.p.x[1] = -0.5f, s.p.y[1] = 1.5f, s.p.z[1] = 0;
+    s.project();
+    EXPECT_NEAR(distance(s.p, 0, 1), 1.0f, 1e-6f);
+    EXPECT_EQ(tether_test::counters(stick(), s.items), std::vector<uint64_t>{1});
+    EXPECT_EQ(std::string(stick().counter_names[0]), "shake_fallbacks");
 }
 
 }  // namespace
