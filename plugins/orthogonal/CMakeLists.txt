@@ -1,0 +1,1 @@
+tether_add_plugin(orthogonal KINDS orthogonal SOURCES orthogonal.cpp)
