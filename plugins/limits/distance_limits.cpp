@@ -1,0 +1,142 @@
+// Distance limits: min_distance (a stick that only pushes), max_distance (a
+// rope: it only pulls) and distance_range, all one item record and one
+// kernel, |x_b − x_a| clamped into [min, max]; each kind's schema shows the
+// bounds it has and its init() sets the other.
+#include "limits.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdio>
+#include <iterator>
+#include <limits>
+
+namespace {
+
+struct Range {
+    uint32_t a, b;
+    float min, max;  // metres; max = +inf for min_distance
+    float wa, wb;    // w_a/(w_a+w_b), w_b/(w_a+w_b): each end's share of a correction
+};
+
+constexpr float kCoincidentSq = 1e-30f;  // no direction to push along (as stick)
+
+float distance(const tether_particles *p, uint32_t a, uint32_t b) {
+    return std::hypot(p->x[b] - p->x[a], p->y[b] - p->y[a], p->z[b] - p->z[a]);
+}
+
+// Checks what every distance kind shares and fills the weights; a NaN bound
+// (TETHER_DERIVED) becomes the particles' distance now.
+int check(const char *kind, const tether_particles *p, Range &c, char *err, size_t err_size) {
+    if (c.a >= p->count || c.b >= p->count) {
+        std::snprintf(err, err_size, "%s: particle %u out of range (%u particles)", kind, std::max(c.a, c.b),
+                      p->count);
+        return 1;
+    }
+    if (c.a == c.b) {
+        std::snprintf(err, err_size, "%s: a and b are the same particle (%u)", kind, c.a);
+        return 1;
+    }
+    const float now = distance(p, c.a, c.b);
+    if (std::isnan(c.min)) c.min = now;
+    if (std::isnan(c.max)) c.max = now;
+    if (!(c.min <= c.max)) {
+        std::snprintf(err, err_size, "%s: min %g is greater than max %g", kind, double(c.min), double(c.max));
+        return 1;
+    }
+    const float wa = p->inv_mass[c.a], wb = p->inv_mass[c.b], w = wa + wb;
+    c.wa = w > 0 ? wa / w : 0.0f;
+    c.wb = w > 0 ? wb / w : 0.0f;
+    return 0;
+}
+
+int init_min(const tether_particles *p, void *item, char *err, size_t err_size) noexcept {
+    Range &c = *static_cast<Range *>(item);
+    c.max = std::numeric_limits<float>::infinity();
+    return check("min_distance", p, c, err, err_size);
+}
+
+int init_max(const tether_particles *p, void *item, char *err, size_t err_size) noexcept {
+    Range &c = *static_cast<Range *>(item);
+    c.min = 0.0f;
+    return check("max_distance", p, c, err, err_size);
+}
+
+int init_range(const tether_particles *p, void *item, char *err, size_t err_size) noexcept {
+    return check("distance_range", p, *static_cast<Range *>(item), err, err_size);
+}
+
+// The stick's exact step toward the nearest bound: with l = |δ| and
+// t = clamp(l, min, max), s = 1 − t/l is 0 inside the range, so an item that
+// holds moves nothing, and a violated one lands exactly on its bound.
+void project(tether_particles *p, void *items, uint32_t count, const tether_step *) noexcept {
+    float *__restrict x = p->x;
+    float *__restrict y = p->y;
+    float *__restrict z = p->z;
+    const Range *__restrict list = static_cast<const Range *>(items);
+    for (uint32_t i = 0; i < count; ++i) {
+        const Range &c = list[i];
+        const float dx = x[c.b] - x[c.a], dy = y[c.b] - y[c.a], dz = z[c.b] - z[c.a];
+        const float d2 = dx * dx + dy * dy + dz * dz;
+        const float l = std::sqrt(d2);
+        float s = 1.0f - std::clamp(l, c.min, c.max) / l;
+        s = d2 > kCoincidentSq ? s : 0.0f;
+        const float sa = c.wa * s, sb = c.wb * s;
+        x[c.a] += sa * dx;
+        y[c.a] += sa * dy;
+        z[c.a] += sa * dz;
+        x[c.b] -= sb * dx;
+        y[c.b] -= sb * dy;
+        z[c.b] -= sb * dz;
+    }
+}
+
+// Relative violation: (min − l)/min below the range, (l − max)/max above it
+// (for a zero bound, the distance itself), 0 inside.
+void residual(const tether_particles *p, const void *items, uint32_t count, double *sum_sq,
+              double *max) noexcept {
+    const Range *list = static_cast<const Range *>(items);
+    double sum = 0, worst = *max;
+    for (uint32_t i = 0; i < count; ++i) {
+        const Range &c = list[i];
+        const double l = distance(p, c.a, c.b);
+        double e = 0;
+        if (l < c.min) e = (c.min - l) / c.min;
+        if (l > c.max) e = c.max > 0 ? (l - c.max) / c.max : l;
+        sum += e * e;
+        worst = std::max(worst, e);
+    }
+    *sum_sq += sum;
+    *max = worst;
+}
+
+constexpr tether_param kEnds[] = {
+    {"a", TETHER_PARTICLE, offsetof(Range, a), TETHER_REQUIRED, 0, 0, 0, "first particle"},
+    {"b", TETHER_PARTICLE, offsetof(Range, b), TETHER_REQUIRED, 0, 0, 0, "second particle"},
+};
+constexpr tether_param kMin = {"min", TETHER_NUMBER, offsetof(Range, min), 0, TETHER_DERIVED, 0, 1e30,
+                               "smallest distance, m; default: the distance when the item is added"};
+constexpr tether_param kMax = {"max", TETHER_NUMBER, offsetof(Range, max), 0, TETHER_DERIVED, 0, 1e30,
+                               "largest distance, m; default: the distance when the item is added"};
+constexpr tether_param kMinParams[] = {kEnds[0], kEnds[1], kMin};
+constexpr tether_param kMaxParams[] = {kEnds[0], kEnds[1], kMax};
+constexpr tether_param kRangeParams[] = {kEnds[0], kEnds[1], {"min", TETHER_NUMBER, offsetof(Range, min),
+                                         TETHER_REQUIRED, 0, 0, 1e30, "smallest distance, m"},
+                                         {"max", TETHER_NUMBER, offsetof(Range, max), TETHER_REQUIRED, 0, 0,
+                                          1e30, "largest distance, m (>= min)"}};
+
+}  // namespace
+
+namespace limits {
+
+const tether_constraint_kind min_distance =
+    kind("min_distance", "keeps |b - a| >= min: a stick that only pushes (exact, mass-weighted)", sizeof(Range),
+         kMinParams, std::size(kMinParams), init_min, project, residual);
+const tether_constraint_kind max_distance =
+    kind("max_distance", "keeps |b - a| <= max: a rope that only pulls (exact, mass-weighted)", sizeof(Range),
+         kMaxParams, std::size(kMaxParams), init_max, project, residual);
+const tether_constraint_kind distance_range =
+    kind("distance_range", "keeps min <= |b - a| <= max (exact, mass-weighted)", sizeof(Range),
+         kRangeParams, std::size(kRangeParams), init_range, project, residual);
+
+}  // namespace limits
