@@ -1,5 +1,6 @@
 // What the pin plugin promises: a movable particle is put back at its point
-// every projection; an immovable one is never touched.
+// every projection, or with a compliance pulled toward it by an XPBD spring;
+// an immovable one is never touched.
 #include "plugin_fixture.h"
 
 #include <gtest/gtest.h>
@@ -72,6 +73,59 @@ TEST(Pin, InitRefusesAParticleOutOfRange) {
     Items items(pin());
     items.set("p", 2);
     EXPECT_NE(items.init(pin().init, p.view()).find("out of range"), std::string::npos);
+}
+
+// A soft pin on particle 0 (inverse mass w) at the origin, the particle 1 m
+// off along x, in a step of dt = 0.1 s.
+struct SoftPin {
+    SoftPin(float compliance, float w = 1) {
+        p.place(0, {1, 0, 0}, w);
+        items.set("p", 0).set("at", Vec3{0, 0, 0}).set("compliance", compliance);
+        error = items.init(pin().init, p.view());
+    }
+    void project(uint32_t pass) {
+        tether_step s{};
+        s.dt = 0.1f;
+        s.pass = pass;
+        s.passes = 4;
+        tether_test::project(pin(), p, items, s);
+    }
+    Particles p{1};
+    Items items{pin()};
+    std::string error;
+};
+
+// XPBD's first pass moves w/(w + α/dt²) of the way: α = 0.01 m/N, dt = 0.1 s,
+// w = 1/2 kg⁻¹ gives 1/3.
+TEST(SoftPin, FirstPassClosesTheFractionWOverWPlusAlphaTilde) {
+    SoftPin s(0.01f, 0.5f);
+    ASSERT_EQ(s.error, "");
+    s.project(0);
+    EXPECT_NEAR(s.p.x[0], 1.0f - 1.0f / 3, 1e-6f);
+    EXPECT_EQ(s.p.y[0], 0.0f);
+}
+
+// The multiplier remembers the pull already applied in this step, so later
+// passes add less and the step converges to x = at·w/(w+α̃)·… — the spring's
+// implicit step — instead of to the target; pass 0 of the next step starts
+// the multiplier again.
+TEST(SoftPin, LaterPassesConvergeToTheSpringsStepAndPassZeroStartsAgain) {
+    SoftPin s(0.01f);  // α̃ = 1, w = 1
+    for (uint32_t pass = 0; pass < 4; ++pass) s.project(pass);
+    // Converged: C + α̃λ = 0 with x = 1 + wλ ⇒ x = 1/(1 + w/α̃) = 0.5.
+    EXPECT_NEAR(s.p.x[0], 0.5f, 1e-6f);
+    s.p.x[0] = 1;
+    s.project(0);
+    EXPECT_NEAR(s.p.x[0], 0.5f, 1e-6f);  // a fresh step: the full first-pass fraction again
+}
+
+TEST(SoftPin, ZeroComplianceIsTheHardPinAndImmovableStays) {
+    SoftPin hard(0.0f);
+    hard.project(2);
+    EXPECT_EQ(hard.p.pos(0), (Vec3{0, 0, 0}));
+    SoftPin fixed(0.01f, 0.0f);
+    fixed.project(0);
+    EXPECT_EQ(fixed.p.pos(0), (Vec3{1, 0, 0}));
 }
 
 }  // namespace
