@@ -1,6 +1,6 @@
 # One test executable per plugin. Each loads the built plugin file itself with
 # dlopen, as the host does, so the tests see exactly what a scene would get.
-foreach(plugin verlet stick pin box_world plane)
+foreach(plugin verlet stick pin box_world plane orthogonal limits)
   add_executable(${plugin}_test ${plugin}_test.cpp)
   target_link_libraries(${plugin}_test PRIVATE Tether::plugin_api GTest::gtest_main ${CMAKE_DL_LIBS})
   string(TOUPPER ${plugin} upper)
