@@ -37,24 +37,27 @@ bool call(lua_State *L, int nargs, int nresults, std::string *error) {
     return false;
 }
 
-// Runs a scene file and leaves its world on the stack (or raises).
-void push_scene_world(lua_State *L, const char *path) {
+// Runs a scene file and leaves its world on the stack (or raises), followed
+// by whatever the scene returned after the world (its bodies, for a test);
+// returns how many values it left.
+int push_scene_world(lua_State *L, const char *path) {
     const int base = lua_gettop(L);
     lua_pushnil(L);
     lua_setfield(L, LUA_REGISTRYINDEX, "tether.last_world");
     if (luaL_loadfile(L, path) != LUA_OK) lua_error(L);
-    lua_call(L, 0, 1);
-    if (!luaL_testudata(L, -1, world_type)) {
-        lua_pop(L, 1);
-        if (lua_getfield(L, LUA_REGISTRYINDEX, "tether.last_world") == LUA_TNIL)
-            luaL_error(L, "%s: the scene created no world (call tether.world{...})", path);
-    }
-    lua_settop(L, base + 1);
+    lua_call(L, 0, LUA_MULTRET);
+    const int results = lua_gettop(L) - base;
+    if (results > 0 && luaL_testudata(L, base + 1, world_type)) return results;
+    lua_settop(L, base);
+    if (lua_getfield(L, LUA_REGISTRYINDEX, "tether.last_world") == LUA_TNIL)
+        luaL_error(L, "%s: the scene created no world (call tether.world{...})", path);
+    return 1;
 }
 
-// tether.load(path [, args]): runs a scene file with tether.args replaced; returns its world.
+// tether.load(path [, args]): runs a scene file with tether.args replaced;
+// returns its world and what the scene returned after it.
 int tether_load(lua_State *L) {
-    const char *path = luaL_checkstring(L, 1);
+    luaL_checkstring(L, 1);
     lua_settop(L, 2);
     if (!lua_isnil(L, 2)) luaL_checktype(L, 2, LUA_TTABLE);
     else lua_newtable(L), lua_replace(L, 2);
@@ -62,16 +65,13 @@ int tether_load(lua_State *L) {
     lua_getfield(L, -1, "args");  // saved, restored below
     lua_pushvalue(L, 2);
     lua_setfield(L, 3, "args");
-    lua_pushcfunction(L, [](lua_State *L) {
-        push_scene_world(L, lua_tostring(L, 1));
-        return 1;
-    });
+    lua_pushcfunction(L, [](lua_State *L) { return push_scene_world(L, lua_tostring(L, 1)); });
     lua_pushvalue(L, 1);
-    const int status = lua_pcall(L, 1, 1, 0);
+    const int status = lua_pcall(L, 1, LUA_MULTRET, 0);
     lua_pushvalue(L, 4);
     lua_setfield(L, 3, "args");
     if (status != LUA_OK) return lua_error(L);
-    return 1;
+    return lua_gettop(L) - 4;
 }
 
 }  // namespace
@@ -110,7 +110,7 @@ LuaHost::~LuaHost() { lua_close(L_); }
 
 World *LuaHost::run_scene(const std::string &path, std::string *error) {
     lua_pushcfunction(L_, [](lua_State *L) {
-        push_scene_world(L, lua_tostring(L, 1));
+        lua_pop(L, push_scene_world(L, lua_tostring(L, 1)) - 1);  // only the world
         return 1;
     });
     lua_pushstring(L_, path.c_str());
