@@ -1,8 +1,10 @@
 // Angle limits: the bend at joint b between the bones a→b and b→c (0 when
-// straight) kept within [min, max]. angle_limit measures it unsigned, in the
-// bones' own plane, in [0, π]; hinge_limit measures it signed, about the axis
-// from axis_a to axis_b (right-hand rule), in (−π, π], so a knee can bend one
-// way only. The axis particles are a reference and are not moved.
+// in line) kept within [min, max]. angle_limit measures it unsigned, in the
+// bones' own plane, in [0, π]. hinge_limit is a hinge, so a knee bends one
+// way only: its axis is the line from axis_a to axis_b made normal to the
+// first bone; the bend is signed about it (right-hand rule), in (−π, π], and
+// the second bone may lean out of the hinge's plane by at most `lean`. The
+// axis particles are a reference and are not moved.
 #include "limits.h"
 
 #include <algorithm>
@@ -18,6 +20,7 @@ struct Bend {
     uint32_t a, b, c;          // the bones u = b − a and v = c − b
     uint32_t axis_a, axis_b;   // hinge_limit only
     float min, max;            // radians
+    float lean;                // hinge_limit: largest lean of v out of the hinge's plane, radians
     uint32_t hinge;            // set by init(): 1 for hinge_limit
     float wa, wb, wc;          // inverse masses, read when the item is added
     uint32_t degenerate;       // projections skipped: no plane to bend in (counter)
@@ -32,12 +35,13 @@ inline Vec operator*(float s, Vec p) { return {s * p.x, s * p.y, s * p.z}; }
 inline float dot(Vec p, Vec q) { return p.x * q.x + p.y * q.y + p.z * q.z; }
 inline Vec cross(Vec p, Vec q) { return {p.y * q.z - p.z * q.y, p.z * q.x - p.x * q.z, p.x * q.y - p.y * q.x}; }
 inline Vec at(const float *x, const float *y, const float *z, uint32_t i) { return {x[i], y[i], z[i]}; }
+inline Vec unit(Vec p) { return (1.0f / std::sqrt(dot(p, p))) * p; }
 
 constexpr float kPi = std::numbers::pi_v<float>;
 
-// A bone whose part in the bend's plane is under 1% of its length (it points
-// along the hinge axis, or the two bones are parallel) gives no reliable
-// direction to bend in: a violated item is skipped and counted.
+// A direction built from less than 1% of a bone's length (a bone along the
+// hinge axis, two bones in line) is not reliable: a violated item that needs
+// it is skipped and counted.
 constexpr float kDegenerateSq = 1e-4f;
 
 int check(const char *kind, const tether_particles *p, Bend &c, uint32_t hinge, char *err, size_t err_size) {
@@ -60,6 +64,7 @@ int check(const char *kind, const tether_particles *p, Bend &c, uint32_t hinge, 
                       double(c.max));
         return 1;
     }
+    if (!hinge) c.lean = kPi / 2;
     c.hinge = hinge;
     c.wa = p->inv_mass[c.a];
     c.wb = p->inv_mass[c.b];
@@ -80,96 +85,158 @@ inline float wrap(float angle) {  // into (−π, π]
     return angle > kPi ? angle - 2 * kPi : angle <= -kPi ? angle + 2 * kPi : angle;
 }
 
-// The bend φ from u to v about the unit axis n, both bones taken in the plane
-// normal to n (for angle_limit, n = u × v/|u × v|, so that plane is theirs).
-struct Measured {
-    Vec n, u, v;  // axis, bones in the plane
-    float phi;
-    bool degenerate;
+// The joint as the limit sees it: the unit axis n, the first bone u (normal
+// to n), the second bone v and its part v_plane in the plane normal to n, the
+// bend φ from u to v_plane about n and the lean ψ of v toward n. For
+// angle_limit n = u × v/|u × v|, so v is in the plane and ψ = 0.
+struct Joint {
+    Vec axis, q;      // hinge: the axis particles' line N, and q = N made normal to u (n = q/|q|)
+    Vec n, u, v, v_plane;
+    float phi, psi;
+    bool axis_ok;   // n is reliable: the lean can be measured and corrected
+    bool plane_ok;  // u and v_plane are long enough to measure the bend
 };
 
-Measured measure(const tether_particles *p, const Bend &c) {
+Joint measure(const tether_particles *p, const Bend &c) {
     const float *x = p->x, *y = p->y, *z = p->z;
     const Vec b = at(x, y, z, c.b);
-    Vec u = b - at(x, y, z, c.a), v = at(x, y, z, c.c) - b;
-    const float uu = dot(u, u), vv = dot(v, v);
-    Vec n;
+    Joint j{};
+    j.u = b - at(x, y, z, c.a);
+    j.v = at(x, y, z, c.c) - b;
+    const float uu = dot(j.u, j.u), vv = dot(j.v, j.v);
     if (c.hinge) {
-        n = at(x, y, z, c.axis_b) - at(x, y, z, c.axis_a);
-        const float nn = dot(n, n);
-        if (!(nn > 0.0f)) return {n, u, v, 0, true};
-        n = (1.0f / std::sqrt(nn)) * n;
-        u = u - dot(u, n) * n;
-        v = v - dot(v, n) * n;
+        j.axis = at(x, y, z, c.axis_b) - at(x, y, z, c.axis_a);
+        const float aa = dot(j.axis, j.axis);
+        j.q = j.axis - (dot(j.axis, j.u) / uu) * j.u;
+        j.axis_ok = aa > 0.0f && uu > 0.0f && dot(j.q, j.q) > kDegenerateSq * aa;
+        if (!j.axis_ok) return j;
+        j.n = unit(j.q);
+        j.v_plane = j.v - dot(j.v, j.n) * j.n;
+        const float vp = dot(j.v_plane, j.v_plane);
+        j.psi = std::atan2(dot(j.v, j.n), std::sqrt(vp));
+        j.plane_ok = vp > kDegenerateSq * vv;
     } else {
-        n = cross(u, v);
-        const float nn = dot(n, n);
-        if (!(nn > kDegenerateSq * uu * vv)) return {n, u, v, dot(u, v) > 0 ? 0.0f : kPi, true};
-        n = (1.0f / std::sqrt(nn)) * n;
+        j.n = cross(j.u, j.v);
+        const float nn = dot(j.n, j.n);
+        j.axis_ok = j.plane_ok = nn > kDegenerateSq * uu * vv;
+        j.v_plane = j.v;
+        if (!j.plane_ok) {  // in line or folded back: φ is known, its plane is not
+            j.phi = dot(j.u, j.v) > 0 ? 0.0f : kPi;
+            return j;
+        }
+        j.n = unit(j.n);
     }
-    const float uu_plane = dot(u, u), vv_plane = dot(v, v);
-    const bool flat = !(uu_plane > kDegenerateSq * uu && vv_plane > kDegenerateSq * vv);
-    return {n, u, v, std::atan2(dot(n, cross(u, v)), dot(u, v)), flat};
+    j.phi = std::atan2(dot(j.n, cross(j.u, j.v_plane)), dot(j.u, j.v_plane));
+    return j;
 }
 
 // How far φ is outside [min, max], signed (0 inside); a signed bend that went
 // round past ±π is sent back the shorter way.
-float violation(const Bend &c, float phi) {
+float bend_violation(const Bend &c, float phi) {
     if (phi >= c.min && phi <= c.max) return 0.0f;
     if (!c.hinge) return phi < c.min ? phi - c.min : phi - c.max;
     const float below = wrap(phi - c.min), above = wrap(phi - c.max);
     return std::fabs(below) < std::fabs(above) ? below : above;
 }
 
-// Newton steps on φ toward the bound it broke, mass-weighted: ∇_a φ = n × u/|u|²,
-// ∇_c φ = n × v/|v|², ∇_b φ = −∇_a φ − ∇_c φ, and every particle moves by
-// λ·w·∇ with λ = −C/Σ w|∇|². The gradients sum to 0 and φ is unchanged by
-// turning a, b, c together about n, so Σ m·Δx = 0 and the angular momentum
-// about n is kept. A tangent step turns a bone by a little less or more than
-// asked (40° off: lands 0.1–0.6° past the bound), so the step is repeated on
-// the remaining error, up to kNewtonSteps times: the item lands on its bound
-// rather than overshooting into the allowed range.
+float lean_violation(const Bend &c, float psi) { return psi - std::clamp(psi, -c.lean, c.lean); }
+
+// One mass-weighted step of C along the gradients g_a, g_b, g_c (which sum to
+// 0, so Σ m·Δx = 0): every particle moves by λ·w·g, λ = −C/Σ w|g|².
+void step(tether_particles *p, const Bend &c, float C, Vec ga, Vec gb, Vec gc) {
+    const float S = c.wa * dot(ga, ga) + c.wb * dot(gb, gb) + c.wc * dot(gc, gc);
+    if (!(S > 0.0f)) return;
+    const float lambda = -C / S;
+    const Vec da = (lambda * c.wa) * ga, db = (lambda * c.wb) * gb, dc = (lambda * c.wc) * gc;
+    p->x[c.a] += da.x, p->y[c.a] += da.y, p->z[c.a] += da.z;
+    p->x[c.b] += db.x, p->y[c.b] += db.y, p->z[c.b] += db.z;
+    p->x[c.c] += dc.x, p->y[c.c] += dc.y, p->z[c.c] += dc.z;
+}
+
+// Newton steps toward the bound a violation broke, repeated on the remaining
+// error (up to kNewtonSteps), so an item lands on its bound rather than
+// overshooting into the allowed range: a tangent step turns a bone by a
+// little less or more than asked (0.1–0.6° past the bound from 40° off).
 constexpr int kNewtonSteps = 4;
 constexpr float kLanded = 1e-6f;  // radians
+
+// The lean ψ = asin(v̂·n) grows as v turns toward n: ∂ψ/∂v = t/(|v||t|) with
+// t = n − (v̂·n)v̂. n = q/|q|, q = N − (N·û)û for the axis N, turns with u:
+// ∂ψ/∂u = −[(û·N)(v̂ − (û·v̂)û − (v̂·n)n) + (û·v̂)q]/(|u||q| cos ψ).
+// ∇_a ψ = −∂ψ/∂u, ∇_b ψ = ∂ψ/∂u − ∂ψ/∂v, ∇_c ψ = ∂ψ/∂v (the axis particles,
+// a reference, are held fixed).
+void correct_lean(tether_particles *p, Bend &c, Joint &j) {
+    const float first = lean_violation(c, j.psi);
+    if (first == 0.0f) return;
+    const float bound = j.psi - first;
+    float C = first;
+    for (int k = 0; k < kNewtonSteps && std::fabs(C) > kLanded; ++k) {
+        const float lv = std::sqrt(dot(j.v, j.v)), lu = std::sqrt(dot(j.u, j.u)), lq = std::sqrt(dot(j.q, j.q));
+        const Vec vh = (1.0f / lv) * j.v, uh = (1.0f / lu) * j.u;
+        const float sin_psi = dot(vh, j.n), cos_psi = std::cos(j.psi);
+        const Vec t = j.n - sin_psi * vh;
+        const float tt = dot(t, t);
+        if (!(tt > kDegenerateSq)) {  // v along the axis: no direction back to the plane
+            ++c.degenerate;
+            return;
+        }
+        const Vec dv = (1.0f / (lv * std::sqrt(tt))) * t;
+        const float uv = dot(uh, vh);
+        const Vec du = (-1.0f / (lu * lq * cos_psi)) * (dot(uh, j.axis) * (vh - uv * uh - sin_psi * j.n) + uv * j.q);
+        step(p, c, C, Vec{0, 0, 0} - du, du - dv, dv);
+        j = measure(p, c);
+        if (!j.axis_ok) return;
+        C = j.psi - bound;
+    }
+}
+
+// The bend: ∇_a φ = n × u/|u|², ∇_c φ = n × v_plane/|v_plane|², ∇_b φ = −∇_a φ − ∇_c φ.
+// φ is unchanged by turning a, b and c together about n, so each step also
+// keeps the angular momentum about n (for angle_limit: about every axis).
+void correct_bend(tether_particles *p, Bend &c, Joint &j) {
+    const float first = bend_violation(c, j.phi);
+    if (first == 0.0f) return;
+    if (!j.plane_ok) {
+        ++c.degenerate;
+        return;
+    }
+    const float bound = j.phi - first;  // the bound it broke (wrapped for a hinge)
+    float C = first;
+    for (int k = 0; k < kNewtonSteps && std::fabs(C) > kLanded && j.plane_ok; ++k) {
+        const Vec ga = (1.0f / dot(j.u, j.u)) * cross(j.n, j.u);
+        const Vec gc = (1.0f / dot(j.v_plane, j.v_plane)) * cross(j.n, j.v_plane);
+        step(p, c, C, ga, Vec{0, 0, 0} - (ga + gc), gc);
+        j = measure(p, c);
+        C = c.hinge ? wrap(j.phi - bound) : j.phi - bound;
+    }
+}
 
 void project(tether_particles *p, void *items, uint32_t count, const tether_step *) noexcept {
     Bend *__restrict list = static_cast<Bend *>(items);
     for (uint32_t i = 0; i < count; ++i) {
         Bend &c = list[i];
-        Measured m = measure(p, c);
-        const float first = violation(c, m.phi);
-        if (first == 0.0f) continue;
-        if (m.degenerate) {
-            ++c.degenerate;
-            continue;
+        Joint j = measure(p, c);
+        if (c.hinge) {
+            if (!j.axis_ok) {
+                ++c.degenerate;
+                continue;
+            }
+            correct_lean(p, c, j);
         }
-        const float bound = m.phi - first;  // the bound it broke (wrapped for a hinge)
-        float C = first;
-        for (int step = 0; step < kNewtonSteps && std::fabs(C) > kLanded && !m.degenerate; ++step) {
-            const float uu = dot(m.u, m.u), vv = dot(m.v, m.v);
-            const Vec ga = (1.0f / uu) * cross(m.n, m.u), gc = (1.0f / vv) * cross(m.n, m.v);
-            const Vec gb = Vec{0, 0, 0} - (ga + gc);
-            const float S = c.wa * dot(ga, ga) + c.wb * dot(gb, gb) + c.wc * dot(gc, gc);
-            if (!(S > 0.0f)) break;
-            const float lambda = -C / S;
-            const Vec da = (lambda * c.wa) * ga, db = (lambda * c.wb) * gb, dc = (lambda * c.wc) * gc;
-            p->x[c.a] += da.x, p->y[c.a] += da.y, p->z[c.a] += da.z;
-            p->x[c.b] += db.x, p->y[c.b] += db.y, p->z[c.b] += db.z;
-            p->x[c.c] += dc.x, p->y[c.c] += dc.y, p->z[c.c] += dc.z;
-            m = measure(p, c);
-            C = c.hinge ? wrap(m.phi - bound) : m.phi - bound;
-        }
+        correct_bend(p, c, j);
     }
 }
 
-// The violation in radians (an angle is already relative), 0 inside.
+// The violation in radians (an angle is already relative), 0 inside: the
+// larger of the bend's and the lean's.
 void residual(const tether_particles *p, const void *items, uint32_t count, double *sum_sq,
               double *max) noexcept {
     const Bend *list = static_cast<const Bend *>(items);
     double sum = 0, worst = *max;
     for (uint32_t i = 0; i < count; ++i) {
-        const Measured m = measure(p, list[i]);
-        const double e = std::fabs(double(violation(list[i], m.phi)));
+        const Joint j = measure(p, list[i]);
+        const double e = std::max(std::fabs(double(bend_violation(list[i], j.phi))),
+                                  std::fabs(double(lean_violation(list[i], j.psi))));
         sum += e * e;
         worst = std::max(worst, e);
     }
@@ -203,6 +270,8 @@ constexpr tether_param kHingeParams[] = {
      "smallest signed bend about the axis, radians"},
     {"max", TETHER_NUMBER, offsetof(Bend, max), 0, std::numbers::pi, -std::numbers::pi, std::numbers::pi,
      "largest signed bend about the axis, radians"},
+    {"lean", TETHER_NUMBER, offsetof(Bend, lean), 0, std::numbers::pi / 2, 0, std::numbers::pi / 2,
+     "largest lean of the second bone out of the hinge's plane, radians (pi/2: any)"},
 };
 
 }  // namespace
@@ -215,7 +284,7 @@ const tether_constraint_kind angle_limit = with_counters(
     kCounterNames, counters);
 const tether_constraint_kind hinge_limit = with_counters(
     kind("hinge_limit",
-         "keeps the signed bend at b about the axis axis_a->axis_b in [min, max] radians (right-hand rule)",
+         "a hinge at b: signed bend about axis_a->axis_b (made normal to a->b) in [min, max], lean <= lean",
          sizeof(Bend), kHingeParams, std::size(kHingeParams), init_hinge, project, residual),
     kCounterNames, counters);
 

@@ -184,18 +184,27 @@ double dot(D3 a, D3 b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 D3 cross(D3 a, D3 b) { return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}; }
 double norm(D3 a) { return std::sqrt(dot(a, a)); }
 
-// Bones a→b and b→c are particles 0→1→2; the hinge axis is particle 3→4.
+// Bones a→b and b→c are particles 0→1→2; the hinge axis particles are 3, 4.
 double bend(const Particles &p) {
     const D3 u = sub(p, 1, 0), v = sub(p, 2, 1);
     return std::atan2(norm(cross(u, v)), dot(u, v));
 }
-double signed_bend(const Particles &p) {
+// The hinge axis as hinge_limit takes it: the axis particles' line made
+// normal to the first bone.
+D3 hinge_axis(const Particles &p) {
     D3 n = sub(p, 4, 3);
+    const D3 u = sub(p, 1, 0);
+    const double nu = dot(n, u) / dot(u, u);
+    for (int k = 0; k < 3; ++k) n[k] -= nu * u[k];
     const double l = norm(n);
     for (double &c : n) c /= l;
-    D3 u = sub(p, 1, 0), v = sub(p, 2, 1);
-    const double un = dot(u, n), vn = dot(v, n);
-    for (int k = 0; k < 3; ++k) u[k] -= un * n[k], v[k] -= vn * n[k];
+    return n;
+}
+double signed_bend(const Particles &p) {
+    const D3 n = hinge_axis(p), u = sub(p, 1, 0);
+    D3 v = sub(p, 2, 1);
+    const double vn = dot(v, n);
+    for (int k = 0; k < 3; ++k) v[k] -= vn * n[k];
     return std::atan2(dot(n, cross(u, v)), dot(u, v));
 }
 
@@ -325,6 +334,51 @@ TEST(HingeLimit, ABendPastHalfATurnGoesBackTheShorterWay) {
     ASSERT_EQ(e.init(), "");
     e.project();
     EXPECT_NEAR(signed_bend(e.p), deg(140), 1e-5);
+}
+
+// The lean ψ of the second bone toward the hinge axis n (the axis made
+// normal to the first bone), as the kind defines it.
+double lean(const Particles &p) {
+    const D3 n = hinge_axis(p), v = sub(p, 2, 1);
+    const double vn = dot(v, n);
+    D3 plane = v;
+    for (int k = 0; k < 3; ++k) plane[k] -= vn * n[k];
+    return std::atan2(vn, norm(plane));
+}
+
+// A knee's shin swung 40° sideways (toward the axis): it is brought back to
+// the allowed 10° in one projection; its bend about the axis, inside its
+// range, moves only a little with it (the mass-weighted move also turns the
+// thigh, which carries the axis).
+TEST(HingeLimit, TheSecondBoneLeansOutOfTheHingesPlaneNoFurtherThanLean) {
+    Elbow e("hinge_limit", deg(60));
+    e.p.place(2, {float(0.8 * std::cos(deg(60)) * std::cos(deg(40))), float(0.8 * std::sin(deg(60)) * std::cos(deg(40))),
+                  float(0.8 * std::sin(deg(40)))});
+    e.items.set("min", 0.0).set("max", deg(140)).set("lean", deg(10));
+    ASSERT_EQ(e.init(), "");
+    EXPECT_NEAR(lean(e.p), deg(40), 1e-6);
+    e.project();
+    EXPECT_NEAR(lean(e.p), deg(10), 1e-5);
+    EXPECT_NEAR(signed_bend(e.p), deg(60), deg(2));
+}
+
+// A leg spread sideways: thigh and shin in line but not normal to the hip
+// line. The axis is made normal to the thigh, so this straight leg has bend
+// 0 and lean 0, and a limit of [0°, 140°] with lean 5° moves nothing.
+TEST(HingeLimit, TheAxisIsTakenNormalToTheFirstBone) {
+    Elbow e("hinge_limit", 0.0);
+    e.p.place(0, {-0.5f, 0.6f, 0});  // the thigh a→b = (0.5, −0.6, 0)
+    e.p.place(2, {0.5f, -0.6f, 0});
+    e.p.place(3, {-1, 0, 0});  // the axis along x, 40° from the thigh
+    e.p.place(4, {1, 0, 0});
+    e.items.set("min", 0.0).set("max", deg(140)).set("lean", deg(5));
+    ASSERT_EQ(e.init(), "");
+    const Vec3 a = e.p.pos(0), b = e.p.pos(1), c = e.p.pos(2);
+    e.project();
+    EXPECT_EQ(e.p.pos(0), a);
+    EXPECT_EQ(e.p.pos(1), b);
+    EXPECT_EQ(e.p.pos(2), c);
+    EXPECT_EQ(tether_test::counters(e.k, e.items), std::vector<uint64_t>{0});
 }
 
 TEST(HingeLimit, ABoneAlongTheAxisIsSkippedAndCounted) {
