@@ -7,6 +7,8 @@
 // axis particles are a reference and are not moved.
 #include "limits.h"
 
+#include "../common/kernel.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -26,16 +28,9 @@ struct Bend {
     uint32_t degenerate;       // projections skipped: no plane to bend in (counter)
 };
 
-struct Vec {
-    float x, y, z;
-};
-inline Vec operator+(Vec p, Vec q) { return {p.x + q.x, p.y + q.y, p.z + q.z}; }
-inline Vec operator-(Vec p, Vec q) { return {p.x - q.x, p.y - q.y, p.z - q.z}; }
-inline Vec operator*(float s, Vec p) { return {s * p.x, s * p.y, s * p.z}; }
-inline float dot(Vec p, Vec q) { return p.x * q.x + p.y * q.y + p.z * q.z; }
-inline Vec cross(Vec p, Vec q) { return {p.y * q.z - p.z * q.y, p.z * q.x - p.x * q.z, p.x * q.y - p.y * q.x}; }
-inline Vec at(const float *x, const float *y, const float *z, uint32_t i) { return {x[i], y[i], z[i]}; }
-inline Vec unit(Vec p) { return (1.0f / std::sqrt(dot(p, p))) * p; }
+using tether_kernel::at;
+using tether_kernel::unit;
+using tether_kernel::Vec;
 
 constexpr float kPi = std::numbers::pi_v<float>;
 
@@ -232,16 +227,14 @@ void project(tether_particles *p, void *items, uint32_t count, const tether_step
 void residual(const tether_particles *p, const void *items, uint32_t count, double *sum_sq,
               double *max) noexcept {
     const Bend *list = static_cast<const Bend *>(items);
-    double sum = 0, worst = *max;
-    for (uint32_t i = 0; i < count; ++i) {
-        const Joint j = measure(p, list[i]);
-        const double e = std::max(std::fabs(double(bend_violation(list[i], j.phi))),
-                                  std::fabs(double(lean_violation(list[i], j.psi))));
-        sum += e * e;
-        worst = std::max(worst, e);
-    }
-    *sum_sq += sum;
-    *max = worst;
+    tether_kernel::accumulate_residual(
+        count,
+        [&](uint32_t i) {
+            const Joint j = measure(p, list[i]);
+            return std::max(std::fabs(double(bend_violation(list[i], j.phi))),
+                            std::fabs(double(lean_violation(list[i], j.psi))));
+        },
+        sum_sq, max);
 }
 
 constexpr const char *kCounterNames[] = {"degenerate", nullptr};

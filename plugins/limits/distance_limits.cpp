@@ -4,6 +4,8 @@
 // bounds it has and its init() sets the other.
 #include "limits.h"
 
+#include "../common/kernel.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -81,13 +83,7 @@ void project(tether_particles *p, void *items, uint32_t count, const tether_step
         const float l = std::sqrt(d2);
         float s = 1.0f - std::clamp(l, c.min, c.max) / l;
         s = d2 > kCoincidentSq ? s : 0.0f;
-        const float sa = c.wa * s, sb = c.wb * s;
-        x[c.a] += sa * dx;
-        y[c.a] += sa * dy;
-        z[c.a] += sa * dz;
-        x[c.b] -= sb * dx;
-        y[c.b] -= sb * dy;
-        z[c.b] -= sb * dz;
+        tether_kernel::move_pair(x, y, z, c.a, c.b, c.wa * s, c.wb * s, dx, dy, dz);
     }
 }
 
@@ -96,18 +92,16 @@ void project(tether_particles *p, void *items, uint32_t count, const tether_step
 void residual(const tether_particles *p, const void *items, uint32_t count, double *sum_sq,
               double *max) noexcept {
     const Range *list = static_cast<const Range *>(items);
-    double sum = 0, worst = *max;
-    for (uint32_t i = 0; i < count; ++i) {
-        const Range &c = list[i];
-        const double l = distance(p, c.a, c.b);
-        double e = 0;
-        if (l < c.min) e = (c.min - l) / c.min;
-        if (l > c.max) e = c.max > 0 ? (l - c.max) / c.max : l;
-        sum += e * e;
-        worst = std::max(worst, e);
-    }
-    *sum_sq += sum;
-    *max = worst;
+    tether_kernel::accumulate_residual(
+        count,
+        [&](uint32_t i) {
+            const Range &c = list[i];
+            const double l = distance(p, c.a, c.b);
+            if (l < c.min) return (c.min - l) / c.min;
+            if (l > c.max) return c.max > 0 ? (l - c.max) / c.max : l;
+            return 0.0;
+        },
+        sum_sq, max);
 }
 
 constexpr tether_param kEnds[] = {

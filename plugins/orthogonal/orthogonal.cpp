@@ -1,9 +1,12 @@
 // orthogonal: keeps two edges from a common particle at right angles — the
 // dot-product constraint of the seed's basis body, (a − o)·(b − o) = 0,
 // projected mass-weighted and exactly (one projection reaches 0).
+#include "../common/kernel.h"
+
 #include <tether/plugin.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdio>
@@ -18,14 +21,8 @@ struct Orthogonal {
     uint32_t fallbacks;  // projections that took the linear step (counter)
 };
 
-struct Vec {
-    float x, y, z;
-};
-inline Vec operator+(Vec p, Vec q) { return {p.x + q.x, p.y + q.y, p.z + q.z}; }
-inline Vec operator-(Vec p, Vec q) { return {p.x - q.x, p.y - q.y, p.z - q.z}; }
-inline Vec operator*(float s, Vec p) { return {s * p.x, s * p.y, s * p.z}; }
-inline float dot(Vec p, Vec q) { return p.x * q.x + p.y * q.y + p.z * q.z; }
-inline Vec at(const float *x, const float *y, const float *z, uint32_t i) { return {x[i], y[i], z[i]}; }
+using tether_kernel::at;
+using tether_kernel::Vec;
 
 int init(const tether_particles *p, void *item, char *err, size_t err_size) noexcept {
     Orthogonal &c = *static_cast<Orthogonal *>(item);
@@ -90,19 +87,21 @@ void project(tether_particles *p, void *items, uint32_t count, const tether_step
 void residual(const tether_particles *p, const void *items, uint32_t count, double *sum_sq,
               double *max) noexcept {
     const Orthogonal *list = static_cast<const Orthogonal *>(items);
-    double sum = 0, worst = *max;
-    for (uint32_t i = 0; i < count; ++i) {
-        const Orthogonal &c = list[i];
-        double u[3] = {p->x[c.a] - double(p->x[c.o]), p->y[c.a] - double(p->y[c.o]), p->z[c.a] - double(p->z[c.o])};
-        double v[3] = {p->x[c.b] - double(p->x[c.o]), p->y[c.b] - double(p->y[c.o]), p->z[c.b] - double(p->z[c.o])};
-        const double uv = u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
-        const double norms = std::sqrt((u[0] * u[0] + u[1] * u[1] + u[2] * u[2]) * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]));
-        const double e = norms > 0 ? std::fabs(uv) / norms : 0.0;
-        sum += e * e;
-        worst = std::max(worst, e);
-    }
-    *sum_sq += sum;
-    *max = worst;
+    auto edge = [&](uint32_t from, uint32_t to) {
+        return std::array<double, 3>{double(p->x[to]) - p->x[from], double(p->y[to]) - p->y[from],
+                                     double(p->z[to]) - p->z[from]};
+    };
+    auto dot3 = [](const std::array<double, 3> &u, const std::array<double, 3> &v) {
+        return u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
+    };
+    tether_kernel::accumulate_residual(
+        count,
+        [&](uint32_t i) {
+            const auto u = edge(list[i].o, list[i].a), v = edge(list[i].o, list[i].b);
+            const double norms = std::sqrt(dot3(u, u) * dot3(v, v));
+            return norms > 0 ? std::fabs(dot3(u, v)) / norms : 0.0;
+        },
+        sum_sq, max);
 }
 
 constexpr const char *kCounterNames[] = {"linear_steps", nullptr};

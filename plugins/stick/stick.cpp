@@ -2,6 +2,8 @@
 // constraint, mass-weighted, with the optional square-root approximation, and
 // optionally projected along the start-of-step direction (SHAKE), which keeps
 // a free body's angular momentum.
+#include "../common/kernel.h"
+
 #include <tether/plugin.h>
 
 #include <algorithm>
@@ -89,13 +91,7 @@ inline bool project_along_start(float *__restrict x, float *__restrict y, float 
     const float disc = p * p - a * q;
     if (!(a > kCoincidentSq && p > 0.0f && disc >= 0.0f)) return false;
     const float mu = c.approx ? q / (2.0f * p) : q / (p + std::sqrt(disc));
-    const float sa = c.wa * mu, sb = c.wb * mu;
-    x[c.a] += sa * ex;
-    y[c.a] += sa * ey;
-    z[c.a] += sa * ez;
-    x[c.b] -= sb * ex;
-    y[c.b] -= sb * ey;
-    z[c.b] -= sb * ez;
+    tether_kernel::move_pair(x, y, z, c.a, c.b, c.wa * mu, c.wb * mu, ex, ey, ez);
     return true;
 }
 
@@ -124,13 +120,7 @@ void project(tether_particles *p, void *items, uint32_t count, const tether_step
         float s = c.approx ? (d2 - c.rest_sq) / (d2 + c.rest_sq) : 1.0f - c.rest / std::sqrt(d2);
         // Coincident particles made s inf or NaN (r/0, 0/0); select it away.
         s = d2 > kCoincidentSq ? s : 0.0f;
-        const float sa = c.wa * s, sb = c.wb * s;
-        x[c.a] += sa * dx;
-        y[c.a] += sa * dy;
-        z[c.a] += sa * dz;
-        x[c.b] -= sb * dx;
-        y[c.b] -= sb * dy;
-        z[c.b] -= sb * dz;
+        tether_kernel::move_pair(x, y, z, c.a, c.b, c.wa * s, c.wb * s, dx, dy, dz);
     }
 }
 

@@ -2,7 +2,9 @@
 // plugin's project() (loaded with dlopen, as the host calls it) against a
 // plain hand-written AoS loop of the same algorithm, the seed's mass-weighted
 // projection with the square-root approximation. Both sweep all sticks once
-// per iteration, in build order (Gauss–Seidel).
+// per iteration, in build order (Gauss–Seidel). The plugin runs in its four
+// modes: exact or approx, along the current direction (the seed's) or the
+// start-of-step one (shake).
 #include "plugin_fixture.h"
 
 #include <benchmark/benchmark.h>
@@ -65,7 +67,8 @@ const Plugin &stick_plugin() {
     return plugin;
 }
 
-// (a) The plugin's kernel; Arg: 1 = square-root approximation, 0 = exact.
+// (a) The plugin's kernel; approx: 1 = square-root approximation, 0 = exact;
+// shake: 1 = along the start-of-step direction (x* is the flat cloth).
 void BM_StickPlugin(benchmark::State &state) {
     if (stick_plugin().constraints.empty()) {
         state.SkipWithError("stick plugin did not register its kind");
@@ -76,7 +79,10 @@ void BM_StickPlugin(benchmark::State &state) {
     Particles p = cloth_particles(kN);
     Items items(stick, uint32_t(edges.size()));
     for (uint32_t k = 0; k < edges.size(); ++k)
-        items.set("a", edges[k].a, k).set("b", edges[k].b, k).set("approx", double(state.range(0)), k);
+        items.set("a", edges[k].a, k)
+            .set("b", edges[k].b, k)
+            .set("approx", double(state.range(0)), k)
+            .set("shake", double(state.range(1)), k);
     if (const std::string err = items.init(stick.init, p.view()); !err.empty()) {
         state.SkipWithError(err.c_str());
         return;
@@ -90,7 +96,13 @@ void BM_StickPlugin(benchmark::State &state) {
     }
     report_time_per_projection(state, edges.size());
 }
-BENCHMARK(BM_StickPlugin)->ArgName("approx")->Arg(1)->Arg(0)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_StickPlugin)
+    ->ArgNames({"approx", "shake"})
+    ->Args({1, 0})
+    ->Args({0, 0})
+    ->Args({1, 1})
+    ->Args({0, 1})
+    ->Unit(benchmark::kMicrosecond);
 
 // (b) What one would write by hand: the seed's struct with r² precomputed,
 // particle positions as an array of Vec3, inverse masses read per stick.

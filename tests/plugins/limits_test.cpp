@@ -222,6 +222,12 @@ struct Elbow {
     }
     std::string init() { return items.init(k.init, p.view()); }
     void project() { tether_test::project(k, p, items); }
+    // Projects and says whether a, b and c stayed bitwise where they were.
+    bool projection_moves_nothing() {
+        const Vec3 a = p.pos(0), b = p.pos(1), c = p.pos(2);
+        project();
+        return p.pos(0) == a && p.pos(1) == b && p.pos(2) == c;
+    }
     double momentum(int axis) const {
         const std::vector<float> &x = axis == 0 ? p.x : axis == 1 ? p.y : p.z;
         double sum = 0;
@@ -252,11 +258,7 @@ TEST(AngleLimit, ABendWithinItsBoundsMovesNothing) {
     Elbow e("angle_limit", deg(60));
     e.items.set("min", deg(30)).set("max", deg(90));
     ASSERT_EQ(e.init(), "");
-    const Vec3 a = e.p.pos(0), b = e.p.pos(1), c = e.p.pos(2);
-    e.project();
-    EXPECT_EQ(e.p.pos(0), a);
-    EXPECT_EQ(e.p.pos(1), b);
-    EXPECT_EQ(e.p.pos(2), c);
+    EXPECT_TRUE(e.projection_moves_nothing());
 }
 
 // Unsigned, the bend belongs to the three particles alone: turning them all
@@ -313,9 +315,7 @@ TEST(HingeLimit, TheSignedBendAboutTheAxisIsHeldOnOneSide) {
     Elbow right("hinge_limit", deg(60));
     right.items.set("min", 0.0).set("max", deg(140));
     ASSERT_EQ(right.init(), "");
-    const Vec3 c = right.p.pos(2);
-    right.project();
-    EXPECT_EQ(right.p.pos(2), c);
+    EXPECT_TRUE(right.projection_moves_nothing());
 }
 
 TEST(HingeLimit, ReversingTheAxisReversesTheSign) {
@@ -373,11 +373,7 @@ TEST(HingeLimit, TheAxisIsTakenNormalToTheFirstBone) {
     e.p.place(4, {1, 0, 0});
     e.items.set("min", 0.0).set("max", deg(140)).set("lean", deg(5));
     ASSERT_EQ(e.init(), "");
-    const Vec3 a = e.p.pos(0), b = e.p.pos(1), c = e.p.pos(2);
-    e.project();
-    EXPECT_EQ(e.p.pos(0), a);
-    EXPECT_EQ(e.p.pos(1), b);
-    EXPECT_EQ(e.p.pos(2), c);
+    EXPECT_TRUE(e.projection_moves_nothing());
     EXPECT_EQ(tether_test::counters(e.k, e.items), std::vector<uint64_t>{0});
 }
 
