@@ -53,9 +53,14 @@ end
 
 -- A point is {x, y, z} or a particle to share.
 local function point(v) return is_particle(v) and v or options.vec3_value(v) end
--- A mass is a finite number >= 0, or false for a shared point (it keeps its own).
+-- A mass is a finite number >= 0; in body.tetra also false, for a shared
+-- point (it keeps its own).
+local function mass_value(v)
+  if options.finite(v) and v >= 0 then return v end
+end
 local function mass_entry(v)
-  if v == false or (options.finite(v) and v >= 0) then return v end
+  if v == false then return v end
+  return mass_value(v)
 end
 
 local shared_spec = {
@@ -152,15 +157,17 @@ end
 
 local function stick_options(o, b) return { approx = o.approx, shake = o.shake, group = b.group } end
 
--- The tetra-body of four checked points, with its six sticks except the one
--- between the two shared particles of a hinge (`shared_edge`), which is its
--- parent's.
-local function build_tetra(w, o, points, shared_edge)
+-- The tetra-body of four checked points, with its six sticks except one
+-- between points 1 and 2 when `parent` (a hinge's) already joins them.
+local function build_tetra(w, o, points, parent)
+  local joined = {}
+  for _, record in ipairs(parent and parent.sticks or {}) do joined[sticks.key(record.a, record.b)] = true end
   local b = new_body(w, o, points)
   local so = stick_options(o, b)
   for i = 1, 3 do
     for j = i + 1, 4 do
-      if not (shared_edge and i == 1 and j == 2) then sticks.add(w, b.sticks, b.particles[i], b.particles[j], so) end
+      local p, q = b.particles[i], b.particles[j]
+      if not (i == 1 and j == 2 and joined[sticks.key(p, q)]) then sticks.add(w, b.sticks, p, q, so) end
     end
   end
   return b
@@ -194,9 +201,7 @@ end
 local basis_spec = spec_with {
   origin = options.vec3 { default = { 0, 0, 0 } },
   size = options.number { default = 1, above = 0 },
-  masses = options.custom { check = list_of(4, "mass", function(v)
-    if options.finite(v) and v >= 0 then return v end
-  end) },
+  masses = options.custom { check = list_of(4, "mass", mass_value) },
 }
 
 -- body.basis(w, opts): the seed's other rigid body, particles at the origin
@@ -249,9 +254,7 @@ end
 local function joint_spec(n)
   return spec_with {
     points = options.custom { required = true, check = list_of(n, "point", options.vec3_value) },
-    masses = options.custom { check = list_of(n, "mass", function(v)
-      if options.finite(v) and v >= 0 then return v end
-    end) },
+    masses = options.custom { check = list_of(n, "mass", mass_value) },
   }
 end
 local ball_spec, hinge_spec = joint_spec(3), joint_spec(2)
@@ -292,8 +295,9 @@ end
 
 -- body.hinge(w, parent, i, j, opts): a new tetra-body sharing the parent's
 -- particles i and j — a hinge about the line through them. `points` = the two
--- new points, `masses` their masses; the stick between i and j is the
--- parent's, so the new body adds five.
+-- new points, `masses` their masses. A tetra parent already has the stick
+-- between i and j, so the new body adds five; any other parent (a basis
+-- body's axis tips) gets the sixth from the new body.
 function body.hinge(w, parent, i, j, opts)
   options.world("body.hinge", w)
   local o = options.check("body.hinge", hinge_spec, opts)
@@ -303,7 +307,7 @@ function body.hinge(w, parent, i, j, opts)
   local shared = { parent.particles[i], parent.particles[j] }
   local points = joint_points(shared, o)
   check_tetra("body.hinge", w, points, o.masses)
-  local b = build_tetra(w, o, points, true)
+  local b = build_tetra(w, o, points, parent)
   b.joint = { parent = parent, particles = shared }
   return b
 end

@@ -75,7 +75,7 @@ local function rotation(v)
     if not options.vec3_value(v[k]) then return nil, "row " .. k .. " is not {x, y, z} of finite numbers" end
   end
   local err = mat3.size(mat3.plus(mat3.mul(mat3.transpose(v), v), mat3.times(-1, mat3.identity())))
-  if err > 1e-6 or mat3.det(v) < 0 then return nil, "not a rotation (RᵀR ≠ I or det < 0)" end
+  if err > 1e-3 or mat3.det(v) < 0 then return nil, "not a rotation (|RᵀR − I| > 1e-3 or det < 0)" end
   return v
 end
 

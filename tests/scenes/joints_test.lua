@@ -41,6 +41,12 @@ test("hinged bodies share the two hinge particles and not the stick between them
   expect(b.joint.parent == chain.links[1]):is_true()
   expect(w:count(), "particles: 2 fixed + 2 per link"):eq(8)
   expect(w:stats().constraints.stick, "sticks: 6 + 5 + 5"):eq(16)
+  -- A basis body's two axis tips have no stick between them: a body hinged
+  -- on them brings its own, or it could not be rigid.
+  local basis = body.basis(w, { origin = { 2, 0, 0 }, size = 0.5 })
+  local tips = { { w:pos(basis.particles[2]) }, { w:pos(basis.particles[3]) } }
+  local hinged = body.hinge(w, basis, 2, 3, { points = { mat3.add(tips[1], { 0.3, 0.3, 0.4 }), mat3.add(tips[2], { 0.1, 0.4, 0.6 }) } })
+  expect(#hinged.sticks):eq(6)
 end)
 
 -- Two tetra-bodies sharing one particle, spun apart in zero gravity: each
