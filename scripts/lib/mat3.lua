@@ -56,6 +56,21 @@ function mat3.det(A) return mat3.dot(A[1], mat3.cross(A[2], A[3])) end
 -- The Frobenius norm, √Σ Aᵢⱼ².
 function mat3.size(A) return math.sqrt(mat3.dot(A[1], A[1]) + mat3.dot(A[2], A[2]) + mat3.dot(A[3], A[3])) end
 
+-- v if it is a rotation matrix (rows of three finite numbers, RᵀR = I to
+-- 1e-3, det > 0), else nil and why — for checking options.
+function mat3.rotation_value(v)
+  if type(v) ~= "table" or #v ~= 3 then return nil, "expected a 3×3 rotation {{...}, {...}, {...}}" end
+  for k = 1, 3 do
+    local row = v[k]
+    local ok = type(row) == "table" and #row == 3
+    for c = 1, 3 do ok = ok and type(row[c]) == "number" and row[c] == row[c] and math.abs(row[c]) < math.huge end
+    if not ok then return nil, "row " .. k .. " is not {x, y, z} of finite numbers" end
+  end
+  local err = mat3.size(mat3.plus(mat3.mul(mat3.transpose(v), v), mat3.times(-1, mat3.identity())))
+  if err > 1e-3 or mat3.det(v) < 0 then return nil, "not a rotation (|RᵀR − I| > 1e-3 or det < 0)" end
+  return v
+end
+
 -- A⁻ᵀ: its rows are the cross products of A's rows over det A.
 local function inverse_transpose(A, det)
   return { mat3.scale(1 / det, mat3.cross(A[2], A[3])), mat3.scale(1 / det, mat3.cross(A[3], A[1])),

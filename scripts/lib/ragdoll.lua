@@ -69,21 +69,11 @@ for _, side in ipairs { { "l", "r" }, { "r", "l" } } do
 end
 local apart = { { "knee_l", "knee_r" }, { "ankle_l", "ankle_r" } }
 
-local function rotation(v)
-  if type(v) ~= "table" or #v ~= 3 then return nil, "expected a 3×3 rotation {{...}, {...}, {...}}" end
-  for k = 1, 3 do
-    if not options.vec3_value(v[k]) then return nil, "row " .. k .. " is not {x, y, z} of finite numbers" end
-  end
-  local err = mat3.size(mat3.plus(mat3.mul(mat3.transpose(v), v), mat3.times(-1, mat3.identity())))
-  if err > 1e-3 or mat3.det(v) < 0 then return nil, "not a rotation (|RᵀR − I| > 1e-3 or det < 0)" end
-  return v
-end
-
 local spec = {
   origin = options.vec3 { default = { 0, 0, 0 } },
   height = options.number { default = 1.8, above = 0 },
   mass = options.number { default = 70, above = 0 },
-  rotation = options.custom { check = rotation },
+  rotation = options.custom { check = mat3.rotation_value },
   iterations = options.whole { default = 8 },
   approx = options.boolean { default = false },
 }

@@ -116,7 +116,10 @@ function rigid.steer(w, d, center, rotation)
   end
   local c = options.vec3_value(center)
   if not c then error("body.steer: center = " .. options.show(center) .. ": expected {x, y, z}", 2) end
-  local frame = { center = c, rotation = rotation or mat3.identity(),
+  local R, why = mat3.identity(), nil
+  if rotation ~= nil then R, why = mat3.rotation_value(rotation) end
+  if not R then error("body.steer: rotation = " .. options.show(rotation) .. ": " .. why, 2) end
+  local frame = { center = c, rotation = R,
     rest_center = weighted_centre(d.body.rest, d.body.weights) }
   for k, pin in ipairs(d.pins) do w:set(pin, { at = rigid.to_world(frame, d.body.rest[k]) }) end
 end

@@ -107,3 +107,15 @@ test("dragging the first of three hinged bodies brings the others along", functi
   expect(moved[1], "last body moved along x, m"):gt(0.5)
   expect(w:stats().max_stretch, "stretch"):lt(1e-3)
 end)
+
+test("body.drive and body.steer check their arguments", function()
+  local w = tether.world {}
+  local b = body.tetra(w, {})
+  local d = body.drive(w, b, { compliance = 0.01 })
+  expect_error(function() body.drive(w, b, { compliance = -1 }) end, "body.drive: option 'compliance' = -1: must be >= 0")
+  expect_error(function() body.drive(w, {}, {}) end, "body.drive: expected a body")
+  expect_error(function() body.steer(w, {}, { 0, 0, 0 }) end, "body.steer: expected a drive")
+  expect_error(function() body.steer(w, d, { 0, 0 }) end, "body.steer: center = {0, 0}: expected {x, y, z}")
+  expect_error(function() body.steer(w, d, { 0, 0, 0 }, { { 2, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } }) end,
+    "body.steer: rotation = {{...}, {...}, {...}}: not a rotation")
+end)

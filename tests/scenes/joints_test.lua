@@ -155,3 +155,20 @@ test("body.ball and body.hinge check their parent and options", function()
   expect_error(function() body.tetra(w, { points = { a.particles[1], { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } }, masses = { 1, 1, 1, 1 } }) end,
     "point 1 is a shared particle, which keeps its own mass; give false")
 end)
+
+test("the limit kinds refuse bad parameters with the scene's line, the key and the value", function()
+  local w = tether.world {}
+  local a, b, c = w:particle { pos = { 0, 0, 0 } }, w:particle { pos = { 1, 0, 0 } }, w:particle { pos = { 1, 1, 0 } }
+  local message = expect_error(function() w:add("angle_limit", { a = a, b = b, c = c, max = 4 }) end,
+    "w:add('angle_limit'): parameter 'max' = 4: must be in [0, 3.14159]")
+  expect(message:find("joints_test.lua:%d+:") ~= nil, "names the line"):is_true()
+  expect_error(function() w:add("angle_limit", { a = a, b = b, c = c, min = 1, max = 0.5 }) end,
+    "angle_limit: min 1 is greater than max 0.5 (radians)")
+  expect_error(function() w:add("hinge_limit", { a = a, b = b, c = c, axis_a = a, axis_b = a }) end,
+    "hinge_limit: axis_a and axis_b are the same particle")
+  expect_error(function() w:add("hinge_limit", { a = a, b = b, c = c, axis_a = a, axis_b = c, lean = 2 }) end,
+    "parameter 'lean' = 2: must be in [0, 1.5708]")
+  expect_error(function() w:add("distance_range", { a = a, b = b, max = 1 }) end, "missing parameter 'min'")
+  expect_error(function() w:add("orthogonal", { o = a, a = b, b = b }) end, "three different particles")
+  expect_error(function() w:add("pin", { p = a, compliance = -1 }) end, "parameter 'compliance' = -1: must be in [0, 1e+30]")
+end)
