@@ -1,7 +1,7 @@
 #pragma once
 // What several built-in plugins' kernels share, header-only: a float
 // 3-vector, the mass-weighted move of a pair of particles, and the residual
-// accumulation the ABI asks for. A plugin copied out of this tree takes this
+// and counter sums the ABI asks for. A plugin copied out of this tree takes this
 // header with it.
 #include <tether/plugin.h>
 
@@ -45,6 +45,13 @@ void accumulate_residual(uint32_t count, Error error, double *sum_sq, double *ma
     }
     *sum_sq += sum;
     *max = worst;
+}
+
+// A kind's counters() for one counter kept in each item's `Field`.
+template <class Item, uint32_t Item::*Field>
+void sum_counter(const void *items, uint32_t count, uint64_t *totals) noexcept {
+    const Item *list = static_cast<const Item *>(items);
+    for (uint32_t i = 0; i < count; ++i) totals[0] += list[i].*Field;
 }
 
 }  // namespace tether_kernel

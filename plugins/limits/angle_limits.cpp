@@ -239,10 +239,6 @@ void residual(const tether_particles *p, const void *items, uint32_t count, doub
 
 constexpr const char *kCounterNames[] = {"degenerate", nullptr};
 
-void counters(const void *items, uint32_t count, uint64_t *totals) noexcept {
-    const Bend *list = static_cast<const Bend *>(items);
-    for (uint32_t i = 0; i < count; ++i) totals[0] += list[i].degenerate;
-}
 
 constexpr tether_param kA = {"a", TETHER_PARTICLE, offsetof(Bend, a), TETHER_REQUIRED, 0, 0, 0, "start of the first bone"};
 constexpr tether_param kB = {"b", TETHER_PARTICLE, offsetof(Bend, b), TETHER_REQUIRED, 0, 0, 0, "the joint"};
@@ -274,11 +270,11 @@ namespace limits {
 const tether_constraint_kind angle_limit = with_counters(
     kind("angle_limit", "keeps the bend at b between bones a->b and b->c in [min, max] radians (0 = straight)",
          sizeof(Bend), kAngleParams, std::size(kAngleParams), init_angle, project, residual),
-    kCounterNames, counters);
+    kCounterNames, tether_kernel::sum_counter<Bend, &Bend::degenerate>);
 const tether_constraint_kind hinge_limit = with_counters(
     kind("hinge_limit",
          "a hinge at b: signed bend about axis_a->axis_b (made normal to a->b) in [min, max], lean <= lean",
          sizeof(Bend), kHingeParams, std::size(kHingeParams), init_hinge, project, residual),
-    kCounterNames, counters);
+    kCounterNames, tether_kernel::sum_counter<Bend, &Bend::degenerate>);
 
 }  // namespace limits

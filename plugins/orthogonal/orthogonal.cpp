@@ -106,10 +106,6 @@ void residual(const tether_particles *p, const void *items, uint32_t count, doub
 
 constexpr const char *kCounterNames[] = {"linear_steps", nullptr};
 
-void counters(const void *items, uint32_t count, uint64_t *totals) noexcept {
-    const Orthogonal *list = static_cast<const Orthogonal *>(items);
-    for (uint32_t i = 0; i < count; ++i) totals[0] += list[i].fallbacks;
-}
 
 constexpr tether_param kParams[] = {
     {"o", TETHER_PARTICLE, offsetof(Orthogonal, o), TETHER_REQUIRED, 0, 0, 0, "the common particle"},
@@ -130,7 +126,7 @@ constexpr tether_constraint_kind kOrthogonal = {
     .project = project,
     .residual = residual,
     .counter_names = kCounterNames,
-    .counters = counters,
+    .counters = tether_kernel::sum_counter<Orthogonal, &Orthogonal::fallbacks>,
 };
 
 int register_orthogonal(const tether_registry *r) { return r->constraint(r->host, &kOrthogonal); }

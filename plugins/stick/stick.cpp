@@ -153,10 +153,6 @@ constexpr tether_param kParams[] = {
 
 constexpr const char *kCounterNames[] = {"shake_fallbacks", nullptr};
 
-void counters(const void *items, uint32_t count, uint64_t *totals) noexcept {
-    const Stick *sticks = static_cast<const Stick *>(items);
-    for (uint32_t i = 0; i < count; ++i) totals[0] += sticks[i].fallbacks;
-}
 
 constexpr tether_constraint_kind kStick = {
     .size = sizeof(tether_constraint_kind),
@@ -169,7 +165,7 @@ constexpr tether_constraint_kind kStick = {
     .project = project,
     .residual = residual,
     .counter_names = kCounterNames,
-    .counters = counters,
+    .counters = tether_kernel::sum_counter<Stick, &Stick::fallbacks>,
 };
 
 int register_stick(const tether_registry *r) { return r->constraint(r->host, &kStick); }
