@@ -239,7 +239,6 @@ void residual(const tether_particles *p, const void *items, uint32_t count, doub
 
 constexpr const char *kCounterNames[] = {"degenerate", nullptr};
 
-
 constexpr tether_param kA = {"a", TETHER_PARTICLE, offsetof(Bend, a), TETHER_REQUIRED, 0, 0, 0, "start of the first bone"};
 constexpr tether_param kB = {"b", TETHER_PARTICLE, offsetof(Bend, b), TETHER_REQUIRED, 0, 0, 0, "the joint"};
 constexpr tether_param kC = {"c", TETHER_PARTICLE, offsetof(Bend, c), TETHER_REQUIRED, 0, 0, 0, "end of the second bone"};

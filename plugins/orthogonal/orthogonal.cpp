@@ -106,7 +106,6 @@ void residual(const tether_particles *p, const void *items, uint32_t count, doub
 
 constexpr const char *kCounterNames[] = {"linear_steps", nullptr};
 
-
 constexpr tether_param kParams[] = {
     {"o", TETHER_PARTICLE, offsetof(Orthogonal, o), TETHER_REQUIRED, 0, 0, 0, "the common particle"},
     {"a", TETHER_PARTICLE, offsetof(Orthogonal, a), TETHER_REQUIRED, 0, 0, 0, "end of the first edge, a − o"},

@@ -153,7 +153,6 @@ constexpr tether_param kParams[] = {
 
 constexpr const char *kCounterNames[] = {"shake_fallbacks", nullptr};
 
-
 constexpr tether_constraint_kind kStick = {
     .size = sizeof(tether_constraint_kind),
     .name = "stick",
