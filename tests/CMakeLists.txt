@@ -5,5 +5,8 @@ include(GoogleTest)
 add_subdirectory(plugins)
 add_subdirectory(runtime)
 add_subdirectory(benchmarks)
+add_subdirectory(bench)
 
 tether_add_scene_tests(${CMAKE_CURRENT_SOURCE_DIR}/scenes)
+add_subdirectory(cli)
+add_subdirectory(sdk)

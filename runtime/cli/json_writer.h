@@ -22,6 +22,7 @@ public:
     JsonWriter &value(const std::string &s) { return raw(quote(s)); }
     JsonWriter &value(const char *s) { return raw(quote(s)); }
     JsonWriter &value(bool b) { return raw(b ? "true" : "false"); }
+    JsonWriter &null() { return raw("null"); }
     JsonWriter &value(double d) {  // JSON has no NaN: null stands for it
         char buf[32];
         if (!std::isfinite(d)) return raw("null");
@@ -33,6 +34,7 @@ public:
     JsonWriter &value(int n) { return raw(std::to_string(n)); }
     JsonWriter &value(unsigned n) { return raw(std::to_string(n)); }
     JsonWriter &value(unsigned long n) { return raw(std::to_string(n)); }
+    JsonWriter &raw_null() { return raw("null"); }
     const std::string &str() const { return out_; }
 
     static std::string quote(const std::string &s) {

@@ -8,10 +8,14 @@ static const char *usage =
     "usage: tether <command> [options]\n"
     "\n"
     "  run SCENE.lua [--steps N] [--set key=value]... [--json]\n"
-    "        build the scene's world and step it N times (default 600)\n"
-    "  test [PATH...]\n"
+    "                [--record FILE.csv|FILE.jsonl [--record-particles 1,5,9] [--record-every N]]\n"
+    "        build the scene's world and step it N times (default 600); --record writes\n"
+    "        energies, stretch and chosen particles' positions per step\n"
+    "  test [PATH...] [--junit FILE.xml] [--shard I/N]\n"
     "        run scene tests (*_test.lua files, directories searched); ends with 'N passed, N failed'\n"
-    "  plugins\n"
+    "  bench [--quick] [--only NAME]... [--out DIR] [--shard I/N]\n"
+    "        run the benchmark problems (scripts/bench): time against error, Pareto fronts, CSV/JSON\n"
+    "  plugins [--json]\n"
     "        list the plugins found, their kinds and parameter schemas\n"
     "\n"
     "Plugins are found in the directories of TETHER_PLUGIN_PATH (':'-separated), then in\n"
@@ -27,6 +31,7 @@ int main(int argc, char **argv) {
     if (command == "run") return tether::cli::run_command(args);
     if (command == "test") return tether::cli::test_command(args);
     if (command == "plugins") return tether::cli::plugins_command(args);
+    if (command == "bench") return tether::cli::bench_command(args);
     std::fprintf(stderr, "tether: unknown command '%s'\n\n%s", argv[1], usage);
     return 2;
 }

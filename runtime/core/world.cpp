@@ -2,16 +2,21 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 
 namespace tether {
 
 bool parse_solver(const std::string &name, Solver *out) {
     if (name == "gauss_seidel") return *out = Solver::gauss_seidel, true;
     if (name == "coloured") return *out = Solver::coloured, true;
+    if (name == "coloured_scalar") return *out = Solver::coloured_scalar, true;
     return false;
 }
 
-const char *solver_name(Solver s) { return s == Solver::coloured ? "coloured" : "gauss_seidel"; }
+const char *solver_name(Solver s) {
+    return s == Solver::coloured ? "coloured" : s == Solver::coloured_scalar ? "coloured_scalar" : "gauss_seidel";
+}
 
 World::World(const tether_integrator_kind *integrator, std::vector<std::byte> integrator_settings,
              const WorldSettings &settings)
@@ -108,16 +113,56 @@ void World::prepare() {
 
 const tether_host World::host_calls_ = {&World::host_detect, &World::host_relax};
 
-void World::step() {
+bool World::step() {
+    if (divergence_) return false;
     prepare();
+    if (settings_.watchdog && !watchdog_.armed()) watchdog_.arm(particles_, settings_.gravity, settings_.dt);
     view_ = particles_.view();
     tether_step s{};
     s.dt = settings_.dt;
     std::copy(std::begin(settings_.gravity), std::end(settings_.gravity), s.gravity);
     s.passes = passes_;
     s.step = steps_;
-    integrator_->step(&host_calls_, this, &view_, integrator_settings_.data(), &s);
+    {
+        // The whole step; integration is what its other stages leave.
+        StageTimer timer(profile_.get(), nullptr, "step", "");
+        integrator_->step(&host_calls_, this, &view_, integrator_settings_.data(), &s);
+    }
     ++steps_;
+    if (settings_.watchdog) {
+        StageTimer timer(profile_.get(), &watchdog_, "watchdog", "");
+        Divergence d;
+        if (!watchdog_.check(particles_, settings_.dt, steps_, &d)) {
+            divergence_ = d;
+            double worst = -1;
+            for (ConstraintBatch &b : constraints_) {
+                if (!b.kind()->residual || b.active() == 0) continue;
+                double sum = 0, max = 0;
+                b.kind()->residual(&view_, b.items(), b.active(), &sum, &max);
+                if (!(max <= worst)) worst = max, divergence_kind_ = b.kind()->name;  // NaN counts as worst
+            }
+            return false;
+        }
+    }
+    return true;
+}
+
+std::string World::divergence_message() const {
+    if (!divergence_) return "";
+    const Divergence &d = *divergence_;
+    const Particles &p = particles_;
+    char text[512];
+    std::snprintf(text, sizeof text,
+                  "diverged at step %llu: %s (kinetic energy %.3g J against the scene's scale %.3g J); "
+                  "worst particle #%u at (%g, %g, %g)%s%s",
+                  (unsigned long long)d.step, d.reason.c_str(), d.kinetic_energy, d.energy_scale, d.particle + 1,
+                  double(p.x[d.particle]), double(p.y[d.particle]), double(p.z[d.particle]),
+                  divergence_kind_.empty() ? "" : "; largest constraint error in kind ", divergence_kind_.c_str());
+    return text;
+}
+
+void World::enable_profile() {
+    if (!profile_) profile_ = std::make_unique<Profile>();
 }
 
 void World::host_detect(tether_world *w, const tether_step *s) { static_cast<World *>(w)->detect(*s); }
@@ -128,7 +173,10 @@ void World::detect(const tether_step &s) {
     contacts_.clear();
     const tether_contacts sink = contacts_.sink();
     for (const ColliderBatch &c : colliders_)
-        if (c.kind->detect) c.kind->detect(&view_, c.items.data(), c.count, c.state, &s, &sink);
+        if (c.kind->detect) {
+            StageTimer timer(profile_.get(), c.kind, "detect ", c.kind->name);
+            c.kind->detect(&view_, c.items.data(), c.count, c.state, &s, &sink);
+        }
 }
 
 void World::relax(const tether_step &step) {
@@ -150,10 +198,16 @@ void World::relax(const tether_step &step) {
             }
             if (merged.end > merged.begin) project(b, merged, s);
         }
-        if (!contacts_.empty()) contacts_.project(view_);
+        if (!contacts_.empty()) {
+            StageTimer timer(profile_.get(), &contacts_, "contacts", "");
+            contacts_.project(view_);
+        }
         if (any_collider_project_)
             for (const ColliderBatch &c : colliders_)
-                if (c.kind->project) c.kind->project(&view_, c.items.data(), c.count, c.state, &s);
+                if (c.kind->project) {
+                    StageTimer timer(profile_.get(), c.kind, "collider ", c.kind->name);
+                    c.kind->project(&view_, c.items.data(), c.count, c.state, &s);
+                }
     }
 }
 
@@ -180,6 +234,7 @@ void project_share(void *context, uint32_t worker, uint32_t workers) {
 }  // namespace
 
 void World::project(ConstraintBatch &b, const ConstraintBatch::Range &r, const tether_step &step) {
+    StageTimer timer(profile_.get(), b.kind(), "constraint ", b.kind()->name);
     tether_step s = step;
     s.independent = r.independent;
     const uint32_t n = r.end - r.begin;
@@ -189,6 +244,18 @@ void World::project(ConstraintBatch &b, const ConstraintBatch::Range &r, const t
     } else {
         b.kind()->project(&view_, b.slot(r.begin), n, &s);
     }
+}
+
+uint64_t World::state_hash() const {
+    uint64_t h = 14695981039346656037ull;
+    for (const std::vector<float> *field : {&particles_.x, &particles_.y, &particles_.z, &particles_.px,
+                                            &particles_.py, &particles_.pz})
+        for (const float f : *field) {
+            uint32_t bits;
+            std::memcpy(&bits, &f, 4);
+            for (int k = 0; k < 4; ++k) h = (h ^ ((bits >> (8 * k)) & 0xFF)) * 1099511628211ull;
+        }
+    return h;
 }
 
 Stats World::stats() {

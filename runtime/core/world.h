@@ -6,12 +6,15 @@
 #include "core/constraint_batch.h"
 #include "core/contacts.h"
 #include "core/particles.h"
+#include "core/profile.h"
 #include "core/thread_pool.h"
+#include "core/watchdog.h"
 
 #include <tether/plugin.h>
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,12 +36,13 @@ struct WorldSettings {
     uint32_t iterations = 8;  // relaxation passes of the default group
     Solver solver = Solver::gauss_seidel;
     uint32_t threads = 1;     // used by the coloured solver
+    bool watchdog = true;     // stop and report when the state diverges
 };
 
-// "gauss_seidel" or "coloured"; false for anything else.
+// A solver by name (see solver_names); false for anything else.
 bool parse_solver(const std::string &name, Solver *out);
 const char *solver_name(Solver s);
-inline constexpr const char *solver_names = "\"gauss_seidel\" or \"coloured\"";
+inline constexpr const char *solver_names = "\"gauss_seidel\", \"coloured\" or \"coloured_scalar\"";
 
 struct Stats {
     uint64_t steps = 0;
@@ -65,6 +69,7 @@ public:
 
     Particles &particles() { return particles_; }
     const WorldSettings &settings() const { return settings_; }
+    const char *integrator_name() const { return integrator_->name; }
 
     uint32_t add_particle(const float pos[3], float inverse_mass);
 
@@ -73,6 +78,7 @@ public:
     uint32_t group_count() const { return uint32_t(group_passes_.size()); }
     void set_iterations(uint32_t iterations);
     void set_solver(Solver solver, uint32_t threads);
+    void set_watchdog(bool on) { settings_.watchdog = on; }
 
     // Adds a filled item record; the kind must outlive the world.
     uint32_t add_constraint(const tether_constraint_kind *kind, const void *record,
@@ -85,10 +91,24 @@ public:
     void *collider_record(const tether_collider_kind *kind, uint32_t id);
     void collider_changed(const tether_collider_kind *kind);
 
-    void step();
+    // One step; false once the watchdog has found the state diverged (the
+    // world then stays as it was when that was found and steps no more).
+    bool step();
     uint64_t steps() const { return steps_; }
+    // Set when the watchdog stopped the world: what, where, and the constraint
+    // kind with the largest error then.
+    const std::optional<Divergence> &divergence() const { return divergence_; }
+    std::string divergence_message() const;
+
+    // Starts timing the step's stages (tether run --profile); nullptr when off.
+    void enable_profile();
+    const Profile *profile() const { return profile_.get(); }
 
     Stats stats();
+
+    // FNV-1a over the bits of every position and previous position: equal
+    // hashes mean bit-identical states.
+    uint64_t state_hash() const;
 
 private:
     static const tether_host host_calls_;
@@ -114,6 +134,10 @@ private:
     uint32_t passes_ = 0;
     uint64_t steps_ = 0;
     std::unique_ptr<ThreadPool> pool_;
+    std::unique_ptr<Profile> profile_;
+    Watchdog watchdog_;
+    std::optional<Divergence> divergence_;
+    std::string divergence_kind_;
 };
 
 }  // namespace tether

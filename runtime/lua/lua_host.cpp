@@ -1,22 +1,14 @@
 #include "lua/lua_host.h"
 
 #include "lua/lua_handles.h"
+#include "lua/lua_module.h"
 
 #include <cstring>
-#include <filesystem>
 #include <iostream>
-
-namespace fs = std::filesystem;
 
 namespace tether::lua {
 
 extern const char *const scene_test_source;
-
-std::string script_library_dir() {
-    std::error_code ec;
-    const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-    return (exe.parent_path() / ".." / "share" / "tether" / "scripts" / "lib").lexically_normal().string();
-}
 
 namespace {
 
@@ -37,82 +29,27 @@ bool call(lua_State *L, int nargs, int nresults, std::string *error) {
     return false;
 }
 
-// Runs a scene file and leaves its world on the stack (or raises), followed
-// by whatever the scene returned after the world (its bodies, for a test);
-// returns how many values it left.
-int push_scene_world(lua_State *L, const char *path) {
-    const int base = lua_gettop(L);
-    lua_pushnil(L);
-    lua_setfield(L, LUA_REGISTRYINDEX, "tether.last_world");
-    if (luaL_loadfile(L, path) != LUA_OK) lua_error(L);
-    lua_call(L, 0, LUA_MULTRET);
-    const int results = lua_gettop(L) - base;
-    if (results > 0 && luaL_testudata(L, base + 1, world_type)) return results;
-    lua_settop(L, base);
-    if (lua_getfield(L, LUA_REGISTRYINDEX, "tether.last_world") == LUA_TNIL)
-        luaL_error(L, "%s: the scene created no world (call tether.world{...})", path);
-    return 1;
-}
-
-// tether.load(path [, args]): runs a scene file with tether.args replaced;
-// returns its world and what the scene returned after it.
-int tether_load(lua_State *L) {
-    luaL_checkstring(L, 1);
-    lua_settop(L, 2);
-    if (!lua_isnil(L, 2)) luaL_checktype(L, 2, LUA_TTABLE);
-    else lua_newtable(L), lua_replace(L, 2);
-    lua_getglobal(L, "tether");
-    lua_getfield(L, -1, "args");  // saved, restored below
-    lua_pushvalue(L, 2);
-    lua_setfield(L, 3, "args");
-    lua_pushcfunction(L, [](lua_State *L) { return push_scene_world(L, lua_tostring(L, 1)); });
-    lua_pushvalue(L, 1);
-    const int status = lua_pcall(L, 1, LUA_MULTRET, 0);
-    lua_pushvalue(L, 4);
-    lua_setfield(L, 3, "args");
-    if (status != LUA_OK) return lua_error(L);
-    return lua_gettop(L) - 4;
-}
-
 }  // namespace
 
 LuaHost::LuaHost(PluginCatalog &catalog, const Args &args) : L_(luaL_newstate()), catalog_(catalog) {
     luaL_openlibs(L_);
-    register_world_types(L_);
-
-    lua_createtable(L_, 0, 4);
-    lua_pushlightuserdata(L_, &catalog_);
-    lua_pushcclosure(L_, new_world, 1);
-    lua_setfield(L_, -2, "world");
-    lua_pushcfunction(L_, tether_load);
-    lua_setfield(L_, -2, "load");
+    use_catalog(L_, catalog_);
+    luaL_requiref(L_, "tether", luaopen_tether, 0);
     push_args(L_, args);
     lua_setfield(L_, -2, "args");
-    lua_pushstring(L_, "0.1.0");
-    lua_setfield(L_, -2, "version");
-    lua_pushvalue(L_, -1);
-    lua_setglobal(L_, "tether");
-    luaL_getsubtable(L_, LUA_REGISTRYINDEX, LUA_LOADED_TABLE);
-    lua_insert(L_, -2);
-    lua_setfield(L_, -2, "tether");
-    lua_pop(L_, 1);
-
-    lua_getglobal(L_, "package");
-    lua_getfield(L_, -1, "path");
-    const std::string path = script_library_dir() + "/?.lua;" + lua_tostring(L_, -1);
-    lua_pop(L_, 1);
-    lua_pushstring(L_, path.c_str());
-    lua_setfield(L_, -2, "path");
     lua_pop(L_, 1);
 }
 
 LuaHost::~LuaHost() { lua_close(L_); }
 
+void LuaHost::set_world_overrides(const Args &overrides) {
+    if (overrides.empty()) return;
+    push_args(L_, overrides);
+    lua_setfield(L_, LUA_REGISTRYINDEX, world_overrides_key);
+}
+
 World *LuaHost::run_scene(const std::string &path, std::string *error) {
-    lua_pushcfunction(L_, [](lua_State *L) {
-        lua_pop(L, push_scene_world(L, lua_tostring(L, 1)) - 1);  // only the world
-        return 1;
-    });
+    lua_pushcfunction(L_, load_scene);
     lua_pushstring(L_, path.c_str());
     if (!call(L_, 1, 1, error)) return nullptr;
     lua_setfield(L_, LUA_REGISTRYINDEX, "tether.scene_world");  // keeps it alive
@@ -122,33 +59,52 @@ World *LuaHost::run_scene(const std::string &path, std::string *error) {
     return w;
 }
 
-void LuaHost::run_tests(const std::string &path, int *passed, int *failed) {
+namespace {
+
+// Reads the runner's results table from the stack top.
+std::vector<CaseResult> read_results(lua_State *L) {
+    std::vector<CaseResult> results;
+    const lua_Integer n = luaL_len(L, -1);
+    for (lua_Integer i = 1; i <= n; ++i) {
+        lua_geti(L, -1, i);
+        CaseResult r;
+        lua_getfield(L, -1, "name");
+        lua_getfield(L, -2, "ok");
+        lua_getfield(L, -3, "message");
+        lua_getfield(L, -4, "ms");
+        if (lua_isstring(L, -4)) r.name = lua_tostring(L, -4);
+        r.passed = lua_toboolean(L, -3);
+        if (lua_isstring(L, -2)) r.message = lua_tostring(L, -2);
+        r.ms = lua_tonumber(L, -1);
+        lua_pop(L, 5);
+        results.push_back(std::move(r));
+    }
+    return results;
+}
+
+std::vector<CaseResult> file_failed(const std::string &path, const std::string &why) {
+    std::cout << "FAIL  " << path << ": " << why << "\n";
+    return {CaseResult{"", false, why, 0}};
+}
+
+}  // namespace
+
+std::vector<CaseResult> LuaHost::run_tests(const std::string &path) {
     std::string error;
     if (luaL_loadbuffer(L_, scene_test_source, std::strlen(scene_test_source), "=scene_test") != LUA_OK ||
-        !call(L_, 0, 1, &error)) {
-        std::cout << "FAIL  " << path << ": the test library failed: " << error << "\n";
-        ++*failed;
-        return;
-    }
+        !call(L_, 0, 1, &error))
+        return file_failed(path, "the test library failed: " + error);
     const int runner = lua_gettop(L_);
     if (luaL_loadfile(L_, path.c_str()) != LUA_OK || !call(L_, 0, 0, &error)) {
         if (error.empty()) error = lua_tostring(L_, -1), lua_pop(L_, 1);
-        std::cout << "FAIL  " << path << ": " << error << "\n";
-        ++*failed;
         lua_settop(L_, runner - 1);
-        return;
+        return file_failed(path, error);
     }
     lua_pushvalue(L_, runner);
     lua_pushstring(L_, path.c_str());
-    if (!call(L_, 1, 2, &error)) {
-        std::cout << "FAIL  " << path << ": " << error << "\n";
-        ++*failed;
-    } else {
-        *passed += int(lua_tointeger(L_, -2));
-        *failed += int(lua_tointeger(L_, -1));
-        lua_pop(L_, 2);
-    }
+    std::vector<CaseResult> results = call(L_, 1, 1, &error) ? read_results(L_) : file_failed(path, error);
     lua_settop(L_, runner - 1);
+    return results;
 }
 
 }  // namespace tether::lua

@@ -18,6 +18,7 @@ struct WorldRecord {
     float dt;
     float iterations;
     float threads;
+    uint32_t watchdog;
 };
 constexpr tether_param world_params[] = {
     {"gravity", TETHER_VEC3, offsetof(WorldRecord, gravity), 0, TETHER_DERIVED, -1e6, 1e6,
@@ -27,6 +28,8 @@ constexpr tether_param world_params[] = {
      "relaxation passes per step (a whole number)"},
     {"threads", TETHER_NUMBER, offsetof(WorldRecord, threads), 0, 1, 1, 256,
      "threads for the coloured solver (a whole number)"},
+    {"watchdog", TETHER_BOOL, offsetof(WorldRecord, watchdog), 0, 1, 0, 1,
+     "stop with a report when positions stop being finite or the kinetic energy runs away"},
 };
 
 struct ParticleRecord {
@@ -175,7 +178,8 @@ int w_step(lua_State *L) {
     LuaWorld &w = check_world(L, 1);
     const lua_Integer n = luaL_optinteger(L, 2, 1);
     if (n < 0) luaL_error(L, "w:step: step count = %d: must be ≥ 0", int(n));
-    for (lua_Integer i = 0; i < n; ++i) w.world->step();
+    for (lua_Integer i = 0; i < n; ++i)
+        if (!w.world->step()) luaL_error(L, "w:step: the world %s", w.world->divergence_message().c_str());
     return 0;
 }
 
@@ -299,6 +303,17 @@ int w_stats(lua_State *L) {
     lua_pushinteger(L, lua_Integer(s.contacts));
     lua_setfield(L, -2, "contacts");
     set_number(L, "max_penetration", s.max_penetration);
+    if (w.world->divergence()) {
+        lua_pushstring(L, w.world->divergence_message().c_str());
+        lua_setfield(L, -2, "diverged");
+    }
+    return 1;
+}
+
+int w_state_hash(lua_State *L) {
+    char hex[17];
+    std::snprintf(hex, sizeof hex, "%016llx", (unsigned long long)check_world(L, 1).world->state_hash());
+    lua_pushstring(L, hex);
     return 1;
 }
 
@@ -337,7 +352,7 @@ constexpr luaL_Reg world_methods[] = {
     {"particle", w_particle}, {"group", w_group},   {"add", w_add},       {"stick", w_stick}, {"set", w_set},
     {"step", w_step},         {"pos", w_pos},       {"set_pos", w_set_pos}, {"vel", w_vel},
     {"set_vel", w_set_vel},   {"mass", w_mass},     {"count", w_count},   {"particle_at", w_particle_at},
-    {"stats", w_stats},       {nullptr, nullptr}};
+    {"stats", w_stats},       {"state_hash", w_state_hash}, {nullptr, nullptr}};
 
 }  // namespace
 
@@ -400,6 +415,21 @@ void register_world_types(lua_State *L) {
 int new_world(lua_State *L) {
     auto *catalog = static_cast<PluginCatalog *>(lua_touserdata(L, lua_upvalueindex(1)));
     lua_settop(L, 1);
+    // `tether run --world key=value` settings win over the scene's own.
+    if (lua_getfield(L, LUA_REGISTRYINDEX, world_overrides_key) == LUA_TTABLE) {
+        lua_newtable(L);
+        for (const int from : {1, 2}) {
+            if (!lua_istable(L, from)) continue;
+            lua_pushnil(L);
+            while (lua_next(L, from)) {
+                lua_pushvalue(L, -2);
+                lua_insert(L, -2);
+                lua_settable(L, 3);
+            }
+        }
+        lua_replace(L, 1);
+    }
+    lua_settop(L, 1);
     std::string integrator_name = "verlet";
     if (lua_istable(L, 1) && lua_getfield(L, 1, "integrator") != LUA_TNIL) {
         if (lua_type(L, -1) != LUA_TSTRING) {
@@ -437,6 +467,7 @@ int new_world(lua_State *L) {
     ws.iterations = check_whole(L, "tether.world", "iterations", r.iterations);
     ws.solver = solver;
     ws.threads = check_whole(L, "tether.world", "threads", r.threads);
+    ws.watchdog = r.watchdog != 0;
     const tether_particles none{};
     run_init(L, "tether.world", kind->init(), none, settings.data());
 

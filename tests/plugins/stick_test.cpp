@@ -273,10 +273,10 @@ TEST(Stick, InitRefusesBadItemsWithAMessage) {
 // A stick of rest length 1 that lay along x at the start of the step (x*)
 // and has since turned and stretched (x), with masses 1 and 1/w_b.
 struct TurnedStick {
-    TurnedStick(bool approx, float wb = 1) {
+    explicit TurnedStick(bool shake = true, float wb = 1) {
         p.place(0, {0, 0, 0});
         p.place(1, {1, 0, 0}, wb);
-        items.set("a", 0).set("b", 1).set("approx", approx).set("shake", true);
+        items.set("a", 0).set("b", 1).set("shake", shake);
         error = items.init(stick().init, p.view());
         p.x[0] = -0.02f, p.y[0] = -0.05f, p.z[0] = 0.01f;  // the integrator's prediction
         p.x[1] = 1.03f, p.y[1] = 0.12f, p.z[1] = -0.02f;
@@ -299,8 +299,8 @@ struct TurnedStick {
     std::string error;
 };
 
-TEST(StickShake, ExactStepReachesTheRestLengthMovingOnlyAlongTheStartDirection) {
-    TurnedStick s(false);
+TEST(StickShake, ReachesTheRestLengthMovingOnlyAlongTheStartDirection) {
+    TurnedStick s;
     ASSERT_EQ(s.error, "");
     const Vec3 a = s.p.pos(0), b = s.p.pos(1);
     s.project();
@@ -313,34 +313,17 @@ TEST(StickShake, ExactStepReachesTheRestLengthMovingOnlyAlongTheStartDirection) 
     EXPECT_EQ(tether_test::counters(stick(), s.items), std::vector<uint64_t>{0});
 }
 
-// The linearised step q/2p lands within O(ε²) and converges over passes.
-TEST(StickShake, ApproximateStepConvergesOverPasses) {
-    TurnedStick s(true);
-    ASSERT_EQ(s.error, "");
-    const float before = std::fabs(distance(s.p, 0, 1) - 1);
-    s.project();
-    const float once = std::fabs(distance(s.p, 0, 1) - 1);
-    EXPECT_LT(once, before * before * 2);
-    s.project();
-    s.project();
-    EXPECT_NEAR(distance(s.p, 0, 1), 1.0f, 1e-6f);
-}
-
 TEST(StickShake, KeepsTheDiscreteAngularMomentumWhereTheSeedsStepDoesNot) {
-    for (bool approx : {false, true}) {
-        SCOPED_TRACE(approx ? "approx" : "exact");
-        TurnedStick shake(approx, 1.0f / 3);  // m_b = 3
-        const auto before = shake.momentum();
-        shake.project();
-        const auto after = shake.momentum();
-        for (int k = 0; k < 3; ++k) EXPECT_NEAR(after[k], before[k], 1e-7) << "axis " << k;
+    TurnedStick shake(true, 1.0f / 3);  // m_b = 3
+    const auto before = shake.momentum();
+    shake.project();
+    const auto after = shake.momentum();
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(after[k], before[k], 1e-7) << "axis " << k;
 
-        TurnedStick seed(approx, 1.0f / 3);
-        seed.items.set("shake", false);
-        seed.project();
-        const auto changed = seed.momentum();
-        EXPECT_GT(std::fabs(changed[2] - before[2]), 1e-3);  // the seed's step turns the stick back
-    }
+    TurnedStick seed(false, 1.0f / 3);
+    seed.project();
+    const auto changed = seed.momentum();
+    EXPECT_GT(std::fabs(changed[2] - before[2]), 1e-3);  // the seed's step turns the stick back
 }
 
 TEST(StickShake, DerivedStickAtRestIsAnExactNoOp) {
@@ -358,7 +341,7 @@ TEST(StickShake, DerivedStickAtRestIsAnExactNoOp) {
 // Turned by more than 90° in one step: no move along x reaches the rest
 // length, so the seed's step is taken (and still lands on it) and counted.
 TEST(StickShake, FallsBackToTheSeedsStepWhenTheStartDirectionCannotReachAndCountsIt) {
-    TurnedStick s(false);
+    TurnedStick s;
     s.p.x[1] = -0.5f, s.p.y[1] = 1.5f, s.p.z[1] = 0;
     s.project();
     EXPECT_NEAR(distance(s.p, 0, 1), 1.0f, 1e-6f);

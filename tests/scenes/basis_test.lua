@@ -18,7 +18,7 @@ local function shape_error(w, b)
   return stretch, skew
 end
 
--- Measured: lengths 9.8e-5, |cos| 5.3e-5, |ΔL|/|L| 1.3e-5 (exact, 4 iterations).
+-- Measured: lengths 9.8e-5, |cos| 5.3e-5, |ΔL|/|L| 1.6e-5 (4 iterations).
 test("tumbling free, it keeps its lengths and right angles and, with shake, its angular momentum", function()
   local w, scene = tether.load("scripts/basis.lua", { zero_g = true })
   local b = scene.body
@@ -74,7 +74,7 @@ test("thrown into the cube world it stays inside, keeps its shape and ends lying
   end
   expect(on_floor, "particles on the floor"):eq(3)
   -- The floor has no friction: it slides, slower after each wall it meets
-  -- (31 J thrown, measured 0.071 J left after 10 s, 0.012 J after 12 s).
+  -- (31 J thrown, measured 0.083 J left after 10 s).
   expect(w:stats().kinetic_energy, "kinetic energy after 10 s, J"):lt(0.1)
 end)
 

@@ -20,8 +20,11 @@ end)
 
 -- Undamped, the same spring swings with ω = 1/√(m·α): here 1 kg and
 -- α = 0.01 m/N, ω = 10 rad/s, period 0.628 s (38 steps at 1/60 s).
+-- Without gravity the watchdog's energy scale (initial kinetic energy plus
+-- what gravity could give) is zero: the energy the spring holds is beyond
+-- it, so the watchdog is off in these worlds.
 test("a soft pin without gravity oscillates with the period 2π√(m·α), within 3%", function()
-  local w = tether.world { gravity = { 0, 0, 0 } }
+  local w = tether.world { gravity = { 0, 0, 0 }, watchdog = false }
   local p = w:particle { pos = { 0.1, 0, 0 }, mass = 1 }
   w:add("pin", { p = p, at = { 0, 0, 0 }, compliance = 0.01 })
   local crossings, previous = {}, 0.1
@@ -86,7 +89,7 @@ end)
 -- behind it, in zero gravity; only the first is driven, 1 m along x in 2 s,
 -- and the others follow through their shared particles.
 test("dragging the first of three hinged bodies brings the others along", function()
-  local w = tether.world { gravity = { 0, 0, 0 }, damping = 0.05 }
+  local w = tether.world { gravity = { 0, 0, 0 }, damping = 0.05, watchdog = false }  -- the drive brings the energy
   local a = body.tetra(w, { center = { 0, 0, 0 }, size = 0.3, iterations = 16 })
   local p3, p4 = { w:pos(a.particles[3]) }, { w:pos(a.particles[4]) }
   local down = { 0, -0.2, 0 }

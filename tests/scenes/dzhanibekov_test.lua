@@ -52,7 +52,7 @@ local function simulated_flips(w, b)
 end
 
 -- Measured at the defaults (4 iterations, dt = 1/60, nudge 0.05): reference
--- half-period 5.205 s, simulated 5.159–5.240 s (within 1%), first flip
+-- half-period 5.205 s, simulated 5.157–5.246 s (within 1%), first flip
 -- 3.211 s against 3.208 s.
 test("a body spun about its middle axis flips with the period of Euler's equations, within 5%", function()
   local w, scene = tether.load("scripts/dzhanibekov.lua")

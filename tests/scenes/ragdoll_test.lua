@@ -33,7 +33,7 @@ test("tether run scripts/ragdoll.lua --steps 600: settled below 0.05 J, no NaN, 
   end
   local s = w:stats()
   expect(s.has_nan):is_false()
-  -- Measured 1e-4 J (from 700 J of fall and push).
+  -- Measured 1.3e-4 J; it starts with 633 J to fall and a 12 J push.
   expect(s.kinetic_energy, "kinetic energy after 10 s, J"):lt(0.05)
   -- Measured 0.22° (a hip), during the flailing.
   expect(math.deg(worst), "largest limit overshoot after 1 s, ° (" .. worst_name .. ")"):lt(2)

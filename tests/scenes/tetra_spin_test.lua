@@ -1,8 +1,9 @@
 -- A free tetra-body spinning in zero gravity (scripts/tetra.lua: unequal
 -- masses, tumbling about no principal axis, 6.9 rad/s) keeps its shape and
--- its momenta over 10 s at dt = 1/60 with 4 iterations, exact or with the
--- square-root approximation, when its sticks project along the start-of-step
--- direction (shake). Momenta are computed in doubles from float positions.
+-- its momenta over 10 s at dt = 1/60 with 4 iterations when its sticks
+-- project along the start-of-step direction (shake); the seed's projection,
+-- exact or with the square-root approximation, keeps the shape but not the
+-- spin. Momenta are computed in doubles from float positions.
 local body = require "body"
 local mat3 = require "mat3"
 
@@ -30,29 +31,38 @@ local function run(args)
   return stretch, dl, dp, w:stats().counters["stick.shake_fallbacks"]
 end
 
--- Measured: exact — stretch 1.1e-4, |ΔL|/|L| 9.4e-6, |ΔP|/Σm|v| 1.1e-5;
--- approx — 1.1e-4, 5.9e-6, 9.2e-6; no fallbacks.
-for _, approx in ipairs { false, true } do
-  test(string.format("spinning tetra-body, 4 iterations, approx=%s: edges within 1e-3, momenta within 1e-4 for 10 s",
-    tostring(approx)), function()
-    local stretch, dl, dp, fallbacks = run { approx = approx }
-    expect(stretch, "worst relative edge error"):lt(1e-3)
-    expect(dl, "angular momentum drift |ΔL|/|L|"):lt(1e-4)
-    expect(dp, "linear momentum drift |ΔP|/Σm|v|"):lt(1e-4)
-    expect(fallbacks, "shake fallbacks"):eq(0)
-  end)
-end
+-- Measured: stretch 1.1e-4, |ΔL|/|L| 8.9e-6, |ΔP|/Σm|v| 1.2e-5; no fallbacks.
+test("spinning tetra-body with shake, 4 iterations: edges within 1e-3, momenta within 1e-4 for 10 s", function()
+  local stretch, dl, dp, fallbacks = run {}
+  expect(stretch, "worst relative edge error"):lt(1e-3)
+  expect(dl, "angular momentum drift |ΔL|/|L|"):lt(1e-4)
+  expect(dp, "linear momentum drift |ΔP|/Σm|v|"):lt(1e-4)
+  expect(fallbacks, "shake fallbacks"):eq(0)
+end)
+
+-- SHAKE solves |δ + g·d| = r by Newton steps, with no square root to
+-- approximate: the approximation changes nothing, to the bit.
+test("with shake the square-root approximation changes nothing", function()
+  local exact, approx = tether.load("scripts/tetra.lua", { approx = false }), tether.load("scripts/tetra.lua", { approx = true })
+  exact:step(600)
+  approx:step(600)
+  expect(approx:state_hash()):eq(exact:state_hash())
+end)
 
 -- Why bodies use shake: the seed's projection along the current direction
--- turns every correction ahead of the stick's start line and brakes the spin
--- (measured: |ΔL|/|L| = 0.73 after 10 s), though it keeps the shape as well
--- and linear momentum as well.
-test("the seed's projection keeps the shape and linear momentum but loses most of the angular momentum", function()
-  local stretch, dl, dp = run { shake = false }
-  expect(stretch, "worst relative edge error"):lt(1e-3)
-  expect(dp, "linear momentum drift |ΔP|/Σm|v|"):lt(1e-4)
-  expect(dl, "angular momentum drift |ΔL|/|L|"):gt(0.3)
-end)
+-- turns every correction ahead of the stick's start line and brakes the spin.
+-- Measured, exact / approx: |ΔL|/|L| 0.733 / 0.733 after 10 s, stretch
+-- 9.9e-5 / 9.7e-5, |ΔP|/Σm|v| 1.4e-5 / 8.6e-6 — shape and linear momentum as well
+-- kept as with shake.
+for _, approx in ipairs { false, true } do
+  test(string.format("the seed's projection (approx=%s) keeps shape and linear momentum, loses the angular",
+    tostring(approx)), function()
+    local stretch, dl, dp = run { shake = false, approx = approx }
+    expect(stretch, "worst relative edge error"):lt(1e-3)
+    expect(dp, "linear momentum drift |ΔP|/Σm|v|"):lt(1e-4)
+    expect(dl, "angular momentum drift |ΔL|/|L|"):gt(0.3)
+  end)
+end
 
 test("its frame turns with it: the built shape mapped by the frame lands on the particles", function()
   local w, scene = tether.load("scripts/tetra.lua")
