@@ -13,8 +13,16 @@
 ---@field gravity? tether.Vec3 m/s², default {0, -9.81, 0}
 ---@field dt? number time step in s, [1e-7, 1], default 1/60
 ---@field iterations? integer relaxation passes per step, [1, 100000], default 8
----@field integrator? string integrator kind, default "verlet"
+---@field integrator? string integrator kind, default "verlet"; "xpbd" substeps
+---@field solver? "gauss_seidel"|"coloured"|"coloured_scalar" default "gauss_seidel"
+---@field threads? integer threads for the coloured solver, [1, 256], default 1
+---@field watchdog? boolean stop a diverging world with a report, default true
+---@field sleep? boolean let islands at rest sleep, default false
+---@field sleep_speed? number m/s below which an island is at rest, default 0.02
+---@field sleep_steps? integer steps at rest before it sleeps, default 60
 ---@field damping? number verlet: fraction of the velocity removed each step, [0, 1], default 0
+---@field substeps? integer xpbd: substeps per step, default 8
+---@field passes? integer xpbd: relaxation passes per substep, default 1
 ---@field [string] any the chosen integrator's other settings
 
 ---@class tether.ParticleParams
@@ -31,6 +39,8 @@
 ---@class tether.StickOptions
 ---@field rest? number rest length, m, >= 0; default: the particles' distance now
 ---@field approx? boolean Jakobsen's square-root approximation, default false
+---@field compliance? number m/N (XPBD), default 0 = rigid
+---@field shake? boolean project along the start-of-step direction (SHAKE), default false
 ---@field group? tether.Group
 
 ---@class tether.StickParams: tether.StickOptions
@@ -76,6 +86,10 @@
 ---@field counters table<string, integer> "kind.counter" -> total
 ---@field contacts integer contacts found in the last step
 ---@field max_penetration number m
+---@field diverged? string the watchdog's message, once it stopped the world
+---@field islands integer islands of movable particles (sleep = true)
+---@field sleeping_islands integer
+---@field island_steps_skipped integer
 
 ---@class tether.World
 local World = {}
@@ -162,8 +176,7 @@ function World:particle_at(i) end
 ---@return tether.Stats
 function World:stats() end
 
----A hash of every particle's position and previous position, bit for bit (16 hex digits):
----equal hashes mean identical states, for determinism checks.
+---16 hex digits over every position and previous position: equal means bit-identical.
 ---@return string
 function World:state_hash() end
 
