@@ -50,6 +50,7 @@
 ---@class tether.PinParams
 ---@field p tether.Particle the pinned particle
 ---@field at? tether.Vec3 where to hold it; default: where it is now
+---@field compliance? number m/N, >= 0: 0 holds it exactly, > 0 pulls it toward `at` by an XPBD spring
 ---@field group? tether.Group
 
 ---@class tether.PlaneParams
@@ -189,10 +190,12 @@ tether = {}
 ---@return tether.World
 function tether.world(params) end
 
----Runs a scene file with tether.args = args; returns the world it returned, else the last it created.
+---Runs a scene file with tether.args = args; returns the world it returned, else the last it created,
+---followed by whatever the scene returned after its world (its bodies, for a test).
 ---@param path string
 ---@param args? table<string, any>
 ---@return tether.World
+---@return any ...
 function tether.load(path, args) end
 
 -- Scene tests: these globals exist in `tether test` only.

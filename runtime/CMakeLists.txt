@@ -45,7 +45,7 @@ add_library(tether_runtime STATIC)
 target_link_libraries(tether_runtime PUBLIC tether_runtime_objects PkgConfig::LUA)
 
 # Plugins are opened at run time, so building either image builds them too.
-set(builtin_plugins verlet xpbd stick pin box_world plane)
+set(builtin_plugins verlet xpbd stick pin box_world plane orthogonal limits)
 
 add_executable(tether cli/main.cpp cli/options.cpp bench/bench_command.cpp cli/shard.cpp cli/junit_report.cpp cli/recorder.cpp cli/progress.cpp
   cli/run_command.cpp cli/test_command.cpp cli/plugins_command.cpp)

@@ -49,7 +49,8 @@ std::string resolve_scene(const std::string &path) {
     return path;
 }
 
-// tether.load(path [, args]): runs a scene file with tether.args replaced; returns its world.
+// tether.load(path [, args]): runs a scene file with tether.args replaced;
+// returns its world and what the scene returned after it.
 int tether_load(lua_State *L) {
     const std::string path = resolve_scene(luaL_checkstring(L, 1));
     lua_settop(L, 2);
@@ -61,11 +62,11 @@ int tether_load(lua_State *L) {
     lua_setfield(L, 3, "args");
     lua_pushcfunction(L, load_scene);
     lua_pushstring(L, path.c_str());
-    const int status = lua_pcall(L, 1, 1, 0);
+    const int status = lua_pcall(L, 1, LUA_MULTRET, 0);
     lua_pushvalue(L, 4);
     lua_setfield(L, 3, "args");
     if (status != LUA_OK) return lua_error(L);
-    return 1;
+    return lua_gettop(L) - 4;
 }
 
 // `require "cloth"` finds the scene library first.
@@ -92,12 +93,12 @@ int load_scene(lua_State *L) {
     lua_pushnil(L);
     lua_setfield(L, LUA_REGISTRYINDEX, "tether.last_world");
     if (luaL_loadfile(L, path) != LUA_OK) lua_error(L);
-    lua_call(L, 0, 1);
-    if (!luaL_testudata(L, -1, world_type)) {
-        lua_pop(L, 1);
-        if (lua_getfield(L, LUA_REGISTRYINDEX, "tether.last_world") == LUA_TNIL)
-            luaL_error(L, "%s: the scene created no world (call tether.world{...})", path);
-    }
+    lua_call(L, 0, LUA_MULTRET);
+    const int results = lua_gettop(L) - 1;
+    if (results > 0 && luaL_testudata(L, 2, world_type)) return results;
+    lua_settop(L, 1);
+    if (lua_getfield(L, LUA_REGISTRYINDEX, "tether.last_world") == LUA_TNIL)
+        luaL_error(L, "%s: the scene created no world (call tether.world{...})", path);
     return 1;
 }
 

@@ -16,7 +16,8 @@ namespace tether::lua {
 void use_catalog(lua_State *L, PluginCatalog &catalog);
 
 // A lua_CFunction: runs the scene file named by argument 1 and returns the
-// world it returned, else the last one it created; raises a Lua error otherwise.
+// world it returned, with whatever it returned after the world (its bodies,
+// for a test), else the last world it created; raises a Lua error otherwise.
 int load_scene(lua_State *L);
 
 }  // namespace tether::lua

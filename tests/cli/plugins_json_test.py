@@ -32,7 +32,10 @@ class BuiltinSchemas(unittest.TestCase):
         builtin = os.path.normpath(os.path.join(os.path.dirname(TETHER), "..", "lib", "tether", "plugins"))
         self.assertEqual(self.listing["directories"], [builtin])
         self.assertEqual({n: k["category"] for n, k in self.kinds.items()},
-                         {"verlet": "integrator", "xpbd": "integrator", "stick": "constraint", "pin": "constraint",
+                         {"verlet": "integrator", "xpbd": "integrator", "stick": "constraint",
+                          "pin": "constraint", "orthogonal": "constraint", "min_distance": "constraint",
+                          "max_distance": "constraint", "distance_range": "constraint",
+                          "angle_limit": "constraint", "hinge_limit": "constraint",
                           "box_world": "collider", "plane": "collider"})
         for plugin in self.listing["plugins"]:
             self.assertIsNone(plugin["refused"])
