@@ -1,3 +1,6 @@
+# No plugin reads errno: without this GCC calls libm for every square root.
+add_compile_options(-fno-math-errno)
+
 add_subdirectory(verlet)
 add_subdirectory(stick)
 add_subdirectory(pin)

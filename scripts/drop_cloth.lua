@@ -31,4 +31,17 @@ for j = 0, n - 1 do
   end
 end
 
+-- --set lra=true: long-range attachments (Kim et al. 2012): every particle
+-- may be no farther from each held corner than it is in the flat cloth, so
+-- stretch cannot accumulate down the cloth however few the iterations. One
+-- pass a step is enough for a bound that only pulls.
+if tether.args.lra == true then
+  local once = w:group { iterations = 1 }
+  for _, corner in ipairs { p[0], p[n - 1] } do
+    for k = 0, n * n - 1 do
+      if w:mass(p[k]) > 0 then w:add("max_distance", { a = corner, b = p[k], group = once }) end
+    end
+  end
+end
+
 return w

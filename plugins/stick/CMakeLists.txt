@@ -3,5 +3,4 @@ tether_add_plugin(stick KINDS stick SOURCES stick.cpp)
 # so a stick at its derived rest length would still move by an ulp on its
 # first pass. The kernel is bound by memory dependencies, not arithmetic:
 # measured no slower without it.
-# sqrtf need not set errno: without this GCC calls libm for every square root.
-target_compile_options(stick PRIVATE -ffp-contract=off -fno-math-errno)
+target_compile_options(stick PRIVATE -ffp-contract=off)

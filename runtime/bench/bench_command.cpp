@@ -40,7 +40,7 @@ struct Row {
     bool pareto = false;
 };
 
-const char *const csv_knobs[] = {"integrator", "solver", "iterations", "substeps", "passes", "dt", "approx", "threads", "n", "shake"};
+const char *const csv_knobs[] = {"integrator", "solver", "iterations", "substeps", "passes", "dt", "approx", "threads", "n", "shake", "lra"};
 
 std::string knob(const bench::Config &c, const char *key) {
     auto it = c.find(key);

@@ -5,7 +5,8 @@
 
 namespace tether {
 
-Colouring colour_items(const std::vector<uint32_t> &particles, uint32_t per_item, uint32_t particle_count) {
+Colouring colour_items(const std::vector<uint32_t> &particles, uint32_t per_item, const std::vector<float> &inv_mass) {
+    const size_t particle_count = inv_mass.size();
     const uint32_t n = per_item ? uint32_t(particles.size() / per_item) : 0;
     auto at = [&](uint32_t item, uint32_t k) { return particles[size_t(item) * per_item + k]; };
     // Visiting order: by family (index distance of the first two particles),
@@ -36,10 +37,12 @@ Colouring colour_items(const std::vector<uint32_t> &particles, uint32_t per_item
         for (uint32_t word = 0;; ++word) {
             if (word == used.size()) used.emplace_back(particle_count, 0);
             uint64_t taken = 0;
-            for (uint32_t k = 0; k < per_item; ++k) taken |= used[word][at(item, k)];
+            for (uint32_t k = 0; k < per_item; ++k)
+                if (inv_mass[at(item, k)] != 0) taken |= used[word][at(item, k)];
             if (taken == ~uint64_t(0)) continue;
             const uint32_t bit = uint32_t(__builtin_ctzll(~taken));
-            for (uint32_t k = 0; k < per_item; ++k) used[word][at(item, k)] |= uint64_t(1) << bit;
+            for (uint32_t k = 0; k < per_item; ++k)
+                if (inv_mass[at(item, k)] != 0) used[word][at(item, k)] |= uint64_t(1) << bit;
             colour[item] = word * 64 + bit;
             colours = std::max(colours, colour[item] + 1);
             break;

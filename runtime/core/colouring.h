@@ -22,7 +22,9 @@ struct Colouring {
     uint32_t colours() const { return begin.empty() ? 0 : uint32_t(begin.size() - 1); }
 };
 
-// particles[i * per_item + k] is the k-th particle of item i.
-Colouring colour_items(const std::vector<uint32_t> &particles, uint32_t per_item, uint32_t particle_count);
+// particles[i * per_item + k] is the k-th particle of item i. Items that
+// share only immovable particles (inv_mass 0, never written) do not conflict:
+// a thousand attachments to one held corner can share a colour.
+Colouring colour_items(const std::vector<uint32_t> &particles, uint32_t per_item, const std::vector<float> &inv_mass);
 
 }  // namespace tether

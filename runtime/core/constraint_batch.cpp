@@ -61,7 +61,7 @@ void ConstraintBatch::reorder(const std::vector<uint32_t> &order) {
 }
 
 void ConstraintBatch::prepare(const std::vector<uint32_t> &group_passes, bool groups_changed, Solver solver,
-                              uint32_t particle_count) {
+                              const std::vector<float> &inv_mass) {
     if (!dirty_ && !groups_changed && solver == solver_) return;
     dirty_ = false;
     solver_ = solver;
@@ -87,7 +87,7 @@ void ConstraintBatch::prepare(const std::vector<uint32_t> &group_passes, bool gr
         } else {
             const std::vector<uint32_t> block(particles_.begin() + size_t(begin) * per_item_,
                                               particles_.begin() + size_t(end) * per_item_);
-            const Colouring c = colour_items(block, per_item_, particle_count);
+            const Colouring c = colour_items(block, per_item_, inv_mass);
             std::vector<uint32_t> whole(n);
             std::iota(whole.begin(), whole.end(), 0u);
             for (uint32_t k = 0; k < c.order.size(); ++k) whole[begin + k] = begin + c.order[k];

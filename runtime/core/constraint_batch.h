@@ -51,7 +51,7 @@ public:
 
     // Reorders for the given per-group pass counts and solver; cheap when nothing changed.
     void prepare(const std::vector<uint32_t> &group_passes, bool groups_changed, Solver solver,
-                 uint32_t particle_count);
+                 const std::vector<float> &inv_mass);
 
     // Valid after prepare(), ordered by passes, largest first.
     const std::vector<Range> &ranges() const { return ranges_; }

@@ -131,7 +131,7 @@ void World::prepare() {
     }
     islands_dirty_ = false;
     for (ConstraintBatch &b : constraints_)
-        b.prepare(group_passes_, groups_changed_, settings_.solver, particles_.size());
+        b.prepare(group_passes_, groups_changed_, settings_.solver, particles_.inv_mass);
     if (settings_.threads > 1 && !pool_) pool_ = std::make_unique<ThreadPool>(settings_.threads);
     groups_changed_ = false;
     for (ColliderBatch &c : colliders_) {

@@ -10,7 +10,8 @@ local function problem(name, scene, doc)
     sweep = {
       quick = sweep.join(
         sweep.product { n = { 32 }, solver = { "gauss_seidel", "coloured" }, iterations = { 1, 4, 16 }, approx = { true } },
-        sweep.product { n = { 32 }, integrator = { "xpbd" }, substeps = { 4, 16 }, solver = { "coloured" }, approx = { true } }),
+        sweep.product { n = { 32 }, integrator = { "xpbd" }, substeps = { 4, 16 }, solver = { "coloured" }, approx = { true } },
+        sweep.product { n = { 32 }, solver = { "coloured" }, iterations = { 1, 4 }, approx = { true }, lra = { true } }),
       full = sweep.join(
         sweep.product { n = { 32, 128 }, solver = { "gauss_seidel", "coloured" }, iterations = { 1, 2, 4, 8, 16, 32 },
           approx = { true } },
@@ -19,10 +20,14 @@ local function problem(name, scene, doc)
         sweep.product { n = { 32, 128 }, integrator = { "xpbd" }, substeps = { 1, 2, 4, 8, 16 }, solver = { "coloured" },
           approx = { true } },
         sweep.product { n = { 128 }, integrator = { "xpbd" }, substeps = { 4, 8 }, passes = { 2, 4 }, solver = { "coloured" },
-          approx = { true } }),
+          approx = { true } },
+        sweep.product { n = { 128 }, solver = { "gauss_seidel", "coloured" }, iterations = { 1, 4, 8, 16 }, approx = { true },
+          lra = { true } },
+        sweep.product { n = { 128 }, integrator = { "xpbd" }, substeps = { 4, 8, 16, 32 }, solver = { "coloured" },
+          approx = { true }, lra = { true } }),
     },
     build = function(config)
-      return tether.load(scene, { n = config.n, iterations = config.iterations, approx = config.approx })
+      return tether.load(scene, { n = config.n, iterations = config.iterations, approx = config.approx, lra = config.lra })
     end,
     errors = function(w)
       local s = w:stats()

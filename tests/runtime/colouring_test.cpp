@@ -24,7 +24,9 @@ std::vector<uint32_t> grid_sticks(uint32_t n) {
     return p;
 }
 
-void expect_partition(const tether::Colouring &c, const std::vector<uint32_t> &p, uint32_t per_item) {
+// Every item in exactly one colour, no particle but `shared` twice in one colour.
+void expect_partition_ignoring(const tether::Colouring &c, const std::vector<uint32_t> &p, uint32_t per_item,
+                               uint32_t shared) {
     const uint32_t items = uint32_t(p.size() / per_item);
     ASSERT_EQ(c.order.size(), items);
     std::vector<int> seen(items, 0);
@@ -34,11 +36,15 @@ void expect_partition(const tether::Colouring &c, const std::vector<uint32_t> &p
             const uint32_t item = c.order[k];
             ++seen[item];
             for (uint32_t q = 0; q < per_item; ++q)
-                EXPECT_TRUE(touched.insert(p[item * per_item + q]).second)
+                EXPECT_TRUE(p[item * per_item + q] == shared || touched.insert(p[item * per_item + q]).second)
                     << "colour " << colour << " has particle " << p[item * per_item + q] << " twice";
         }
     }
     for (uint32_t i = 0; i < items; ++i) EXPECT_EQ(seen[i], 1) << "item " << i;
+}
+
+void expect_partition(const tether::Colouring &c, const std::vector<uint32_t> &p, uint32_t per_item) {
+    expect_partition_ignoring(c, p, per_item, UINT32_MAX);
 }
 
 }  // namespace
@@ -46,7 +52,7 @@ void expect_partition(const tether::Colouring &c, const std::vector<uint32_t> &p
 TEST(Colouring, GridClothGetsTwoColoursPerDirectionInRuns) {
     const uint32_t n = 32;
     const std::vector<uint32_t> p = grid_sticks(n);
-    const tether::Colouring c = tether::colour_items(p, 2, n * n);
+    const tether::Colouring c = tether::colour_items(p, 2, std::vector<float>(n * n, 1.0f));
     expect_partition(c, p, 2);
     EXPECT_EQ(c.colours(), 6u);
     // Vertical and diagonal colours are runs of consecutive first particles.
@@ -67,9 +73,22 @@ TEST(Colouring, RandomTrianglesArePartitioned) {
         while (c == a || c == b) c = pick(rng);
         p.insert(p.end(), {a, b, c});
     }
-    const tether::Colouring c = tether::colour_items(p, 3, 200);
+    const tether::Colouring c = tether::colour_items(p, 3, std::vector<float>(200, 1.0f));
     expect_partition(c, p, 3);
     EXPECT_GT(c.colours(), 64u);  // dense enough to need a second word of colours
+}
+
+TEST(Colouring, ItemsSharingOnlyAnImmovableParticleShareAColour) {
+    // A hundred attachments to one held particle 0, each to its own particle.
+    std::vector<uint32_t> p;
+    for (uint32_t i = 1; i <= 100; ++i) p.insert(p.end(), {0, i});
+    std::vector<float> inv_mass(101, 1.0f);
+    inv_mass[0] = 0;
+    const tether::Colouring c = tether::colour_items(p, 2, inv_mass);
+    expect_partition_ignoring(c, p, 2, 0);
+    EXPECT_EQ(c.colours(), 1u);
+    inv_mass[0] = 1;  // movable, every item conflicts with every other
+    EXPECT_EQ(tether::colour_items(p, 2, inv_mass).colours(), 100u);
 }
 
 TEST(Colouring, BatchRangesAreIndependentAndCoverEveryActiveItem) {
@@ -85,7 +104,7 @@ TEST(Colouring, BatchRangesAreIndependentAndCoverEveryActiveItem) {
         const Item item{p[i], p[i + 1]};
         batch.add(&item, {p[i], p[i + 1]}, i % 3 == 0 ? 1 : 0, false);
     }
-    batch.prepare({2, 4}, true, tether::Solver::coloured, 256);
+    batch.prepare({2, 4}, true, tether::Solver::coloured, std::vector<float>(256, 1.0f));
     uint32_t covered = 0;
     for (const auto &r : batch.ranges()) {
         EXPECT_TRUE(r.independent);

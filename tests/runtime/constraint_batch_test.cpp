@@ -29,7 +29,7 @@ TEST(ConstraintBatch, PassesProjectAPrefixOrderedByGroupPassCount) {
         const Item item{i};
         b.add(&item, {}, groups[i], false);
     }
-    b.prepare(passes, true, tether::Solver::gauss_seidel, 0);
+    b.prepare(passes, true, tether::Solver::gauss_seidel, {});
     // group 1 (5 passes): items 1, 3; group 0 (2): 0, 4, 5; group 2 (1): 2.
     const uint32_t expected[] = {1, 3, 0, 4, 5, 2};
     for (uint32_t slot = 0; slot < 6; ++slot) EXPECT_EQ(tag_at(b, slot), expected[slot]) << slot;
@@ -46,7 +46,7 @@ TEST(ConstraintBatch, InertItemsAreKeptButNeverProjected) {
         const Item item{i};
         b.add(&item, {}, 0, i == 1);
     }
-    b.prepare({3}, true, tether::Solver::gauss_seidel, 0);
+    b.prepare({3}, true, tether::Solver::gauss_seidel, {});
     EXPECT_EQ(b.size(), 4u);
     EXPECT_EQ(b.inert(), 1u);
     EXPECT_EQ(b.active_in_pass(0), 3u);
@@ -61,6 +61,6 @@ TEST(ConstraintBatch, IdsFindTheirRecordAfterReordering) {
         const Item item{100 + i};
         ids.push_back(b.add(&item, {}, i % 2, false));
     }
-    b.prepare({1, 4}, true, tether::Solver::gauss_seidel, 0);
+    b.prepare({1, 4}, true, tether::Solver::gauss_seidel, {});
     for (uint32_t i = 0; i < 5; ++i) EXPECT_EQ(static_cast<Item *>(b.item(ids[i]))->tag, 100 + i);
 }
