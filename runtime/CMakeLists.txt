@@ -7,6 +7,7 @@ add_library(tether_runtime STATIC
   core/constraint_batch.cpp
   core/contacts.cpp
   core/world.cpp
+  core/world_draw.cpp
   plugins/plugin_catalog.cpp
   lua/lua_schema.cpp
   lua/lua_world.cpp

@@ -79,6 +79,11 @@ public:
 
     Stats stats();
 
+    // Shows the world without changing it (world_draw.cpp): each constraint
+    // kind's draw(), or lines between its items' particles; each collider
+    // kind's draw(); each contact as a dot and its penetration vector.
+    void draw(const tether_draw &out);
+
 private:
     static const tether_host host_calls_;
     static void host_detect(tether_world *w, const tether_step *s);

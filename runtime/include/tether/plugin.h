@@ -106,6 +106,10 @@ typedef struct tether_contacts {
 
 /* ---- Drawing: how a kind shows itself in pictures (optional) ------------- */
 
+/* Points in world coordinates; colours from TETHER_RGBA. A line from a point
+ * to itself is drawn as a dot a few pixels wide, whatever the picture's
+ * scale: how a kind marks a point (a pin's anchor). Triangles are shaded by
+ * their facing, so their winding does not matter. */
 typedef struct tether_draw {
     void *host;
     void (*line)(void *host, const float a[3], const float b[3], uint32_t rgba);
