@@ -44,6 +44,22 @@ void project(tether_particles *p, const void *items, uint32_t count, void *, con
     }
 }
 
+// The box's twelve edges: corner k has x from bit 0, y from bit 1, z from
+// bit 2 (0: min, 1: max); an edge joins corners one bit apart.
+void draw(const tether_particles *, const void *items, uint32_t count, void *, const tether_draw *out) noexcept {
+    constexpr uint32_t kColour = TETHER_RGBA(120, 150, 200, 255);
+    const Box *boxes = static_cast<const Box *>(items);
+    for (uint32_t b = 0; b < count; ++b) {
+        float corner[8][3];
+        for (int k = 0; k < 8; ++k)
+            for (int axis = 0; axis < 3; ++axis)
+                corner[k][axis] = (k >> axis) & 1 ? boxes[b].max[axis] : boxes[b].min[axis];
+        for (int k = 0; k < 8; ++k)
+            for (int axis = 0; axis < 3; ++axis)
+                if (!((k >> axis) & 1)) out->line(out->host, corner[k], corner[k | (1 << axis)], kColour);
+    }
+}
+
 constexpr tether_param kParams[] = {
     {"min", TETHER_VEC3, offsetof(Box, min), 0, -10, -1e30, 1e30, "lower corner; default (-10, -10, -10)"},
     {"max", TETHER_VEC3, offsetof(Box, max), 0, 10, -1e30, 1e30, "upper corner; default (10, 10, 10)"},
@@ -59,6 +75,9 @@ constexpr tether_collider_kind kBoxWorld = {
     .init = init,
     .detect = nullptr,
     .project = project,
+    .prepare = nullptr,
+    .release = nullptr,
+    .draw = draw,
 };
 
 int register_box_world(const tether_registry *r) { return r->collider(r->host, &kBoxWorld); }

@@ -41,6 +41,20 @@ void project(tether_particles *p, void *items, uint32_t count, const tether_step
     }
 }
 
+// The anchor as a dot; a particle pulled off it (by constraints projected
+// after the pin) hangs from it by a line.
+void draw(const tether_particles *p, const void *items, uint32_t count, const tether_draw *out) noexcept {
+    constexpr uint32_t kColour = TETHER_RGBA(255, 160, 30, 255);
+    const Pin *pins = static_cast<const Pin *>(items);
+    for (uint32_t i = 0; i < count; ++i) {
+        const Pin &pin = pins[i];
+        const float here[3] = {p->x[pin.p], p->y[pin.p], p->z[pin.p]};
+        out->line(out->host, pin.at, pin.at, kColour);
+        if (here[0] != pin.at[0] || here[1] != pin.at[1] || here[2] != pin.at[2])
+            out->line(out->host, here, pin.at, kColour);
+    }
+}
+
 constexpr tether_param kParams[] = {
     {"p", TETHER_PARTICLE, offsetof(Pin, p), TETHER_REQUIRED, 0, 0, 0, "the pinned particle"},
     {"at", TETHER_VEC3, offsetof(Pin, at), 0, TETHER_DERIVED, -1e30, 1e30,
@@ -57,6 +71,7 @@ constexpr tether_constraint_kind kPin = {
     .init = init,
     .project = project,
     .residual = nullptr,  // a distance in metres, not a relative error
+    .draw = draw,
 };
 
 int register_pin(const tether_registry *r) { return r->constraint(r->host, &kPin); }

@@ -106,6 +106,32 @@ void residual(const tether_particles *p, const void *items, uint32_t count, doub
     *max = worst;
 }
 
+// White at the rest length, shading to red at kFullStrain stretched and to
+// blue at kFullStrain compressed: a hanging cloth shows where it stretches.
+constexpr float kFullStrain = 0.2f;
+
+uint32_t strain_colour(float strain) noexcept {
+    const float t = std::clamp(strain / kFullStrain, -1.0f, 1.0f);
+    const float rest[3] = {225, 225, 225};
+    const float far[3] = {t > 0 ? 235.0f : 50.0f, t > 0 ? 50.0f : 110.0f, t > 0 ? 40.0f : 235.0f};
+    const float f = std::fabs(t);
+    auto mix = [&](int k) { return uint32_t(std::lround(rest[k] + (far[k] - rest[k]) * f)); };
+    return TETHER_RGBA(mix(0), mix(1), mix(2), 255);
+}
+
+void draw(const tether_particles *p, const void *items, uint32_t count, const tether_draw *out) noexcept {
+    const Stick *sticks = static_cast<const Stick *>(items);
+    for (uint32_t i = 0; i < count; ++i) {
+        const Stick &c = sticks[i];
+        const float a[3] = {p->x[c.a], p->y[c.a], p->z[c.a]};
+        const float b[3] = {p->x[c.b], p->y[c.b], p->z[c.b]};
+        const float l = std::sqrt(distance_sq(p, c.a, c.b));
+        // A zero-length stick has no scale: any length is full strain.
+        const float strain = c.rest > 0 ? (l - c.rest) / c.rest : (l > 0 ? kFullStrain : 0.0f);
+        out->line(out->host, a, b, strain_colour(strain));
+    }
+}
+
 constexpr tether_param kParams[] = {
     {"a", TETHER_PARTICLE, offsetof(Stick, a), TETHER_REQUIRED, 0, 0, 0, "first particle"},
     {"b", TETHER_PARTICLE, offsetof(Stick, b), TETHER_REQUIRED, 0, 0, 0, "second particle"},
@@ -125,6 +151,7 @@ constexpr tether_constraint_kind kStick = {
     .init = init,
     .project = project,
     .residual = residual,
+    .draw = draw,
 };
 
 int register_stick(const tether_registry *r) { return r->constraint(r->host, &kStick); }

@@ -85,4 +85,29 @@ TEST(BoxWorld, InitRefusesMinGreaterThanMax) {
     EXPECT_NE(err.find("max.y"), std::string::npos) << err;
 }
 
+// draw(): the twelve edges, each along one axis, between two corners.
+TEST(BoxWorld, DrawsTheTwelveEdgesOfTheBox) {
+    Particles p(0);
+    Items items(box_world());
+    items.set("min", Vec3{-1, 0, -2}).set("max", Vec3{1, 3, 2});
+    ASSERT_EQ(items.init(box_world().init, p.view()), "");
+    const tether_test::Drawing d = tether_test::draw(box_world(), p, items);
+    ASSERT_EQ(d.lines.size(), 12u);
+    EXPECT_TRUE(d.triangles.empty());
+    int along[3] = {0, 0, 0};
+    for (const auto &l : d.lines) {
+        int differ = 0;
+        for (int k = 0; k < 3; ++k) {
+            const float lo = k == 0 ? -1 : k == 1 ? 0 : -2, hi = k == 0 ? 1 : k == 1 ? 3 : 2;
+            EXPECT_TRUE(l.a[k] == lo || l.a[k] == hi);
+            EXPECT_TRUE(l.b[k] == lo || l.b[k] == hi);
+            if (l.a[k] != l.b[k]) ++differ, ++along[k];
+        }
+        EXPECT_EQ(differ, 1);
+    }
+    EXPECT_EQ(along[0], 4);
+    EXPECT_EQ(along[1], 4);
+    EXPECT_EQ(along[2], 4);
+}
+
 }  // namespace

@@ -74,4 +74,23 @@ TEST(Pin, InitRefusesAParticleOutOfRange) {
     EXPECT_NE(items.init(pin().init, p.view()).find("out of range"), std::string::npos);
 }
 
+// draw(): the anchor as a dot (a line from a point to itself); a particle
+// pulled off it hangs from it by a line.
+TEST(Pin, DrawsItsAnchorAsADotAndALineToAParticlePulledOff) {
+    Particles p(1);
+    p.place(0, {1, 2, 3});
+    Items items(pin());
+    items.set("p", 0);
+    ASSERT_EQ(items.init(pin().init, p.view()), "");
+    tether_test::Drawing d = tether_test::draw(pin(), p, items);
+    ASSERT_EQ(d.lines.size(), 1u);
+    EXPECT_EQ(d.lines[0].a, (Vec3{1, 2, 3}));
+    EXPECT_EQ(d.lines[0].b, (Vec3{1, 2, 3}));
+    p.y[0] = 1.5f;
+    d = tether_test::draw(pin(), p, items);
+    ASSERT_EQ(d.lines.size(), 2u);
+    EXPECT_EQ(d.lines[1].a, (Vec3{1, 1.5f, 3}));
+    EXPECT_EQ(d.lines[1].b, (Vec3{1, 2, 3}));
+}
+
 }  // namespace

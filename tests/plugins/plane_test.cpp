@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace {
@@ -90,6 +91,55 @@ TEST(Plane, InitRefusesAZeroNormal) {
     items.set("normal", Vec3{0, 0, 0});
     const std::string err = items.init(plane().init, Particles(0).view());
     EXPECT_NE(err.find("zero length"), std::string::npos) << err;
+}
+
+float height(const tether_test::Drawing::Line &l, Vec3 n, bool end) {
+    const Vec3 &x = end ? l.b : l.a;
+    return n[0] * x[0] + n[1] * x[1] + n[2] * x[2];
+}
+
+// draw(): a square of the plane under the particles, as two triangles and a
+// grid of 9 + 9 lines, every point on the plane; the square's side is a power
+// of two at least 2.5 times the particles' spread.
+TEST(Plane, DrawsASquareOfItselfUnderTheParticles) {
+    Particles p(2);
+    p.place(0, {10, 5, 0});
+    p.place(1, {12, 5, 0});  // spread 1 m around (11, 5, 0): side 4 m
+    Items items(plane());
+    items.set("normal", Vec3{0, 2, 0}).set("offset", -1);
+    ASSERT_EQ(items.init(plane().init, p.view()), "");
+    const tether_test::Drawing d = tether_test::draw(plane(), p, items);
+    ASSERT_EQ(d.triangles.size(), 2u);
+    ASSERT_EQ(d.lines.size(), 18u);
+    float lo[3] = {1e9f, 1e9f, 1e9f}, hi[3] = {-1e9f, -1e9f, -1e9f};
+    for (const auto &l : d.lines) {
+        EXPECT_FLOAT_EQ(height(l, {0, 1, 0}, false), -1);
+        EXPECT_FLOAT_EQ(height(l, {0, 1, 0}, true), -1);
+        for (int k = 0; k < 3; ++k) {
+            lo[k] = std::min({lo[k], l.a[k], l.b[k]});
+            hi[k] = std::max({hi[k], l.a[k], l.b[k]});
+        }
+    }
+    EXPECT_FLOAT_EQ(hi[0] - lo[0], 4);
+    EXPECT_FLOAT_EQ(hi[2] - lo[2], 4);
+    EXPECT_FLOAT_EQ((hi[0] + lo[0]) / 2, 11);  // snapped to the 0.5 m grid
+    EXPECT_FLOAT_EQ((hi[2] + lo[2]) / 2, 0);
+}
+
+TEST(Plane, SquareStaysPutWhileTheParticlesMoveWithinAGridCell) {
+    Particles p(2);
+    p.place(0, {0, 1, 0});
+    p.place(1, {1, 1, 0});
+    Items items(plane());
+    ASSERT_EQ(items.init(plane().init, p.view()), "");
+    const tether_test::Drawing before = tether_test::draw(plane(), p, items);
+    p.x[0] += 0.05f, p.x[1] += 0.05f, p.z[0] -= 0.1f;
+    const tether_test::Drawing after = tether_test::draw(plane(), p, items);
+    ASSERT_EQ(before.lines.size(), after.lines.size());
+    for (size_t i = 0; i < before.lines.size(); ++i) {
+        EXPECT_EQ(before.lines[i].a, after.lines[i].a);
+        EXPECT_EQ(before.lines[i].b, after.lines[i].b);
+    }
 }
 
 }  // namespace

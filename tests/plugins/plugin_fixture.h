@@ -207,6 +207,50 @@ inline void project(const tether_collider_kind &kind, Particles &p, Items &items
     kind.project(&view, items.data(), items.count(), nullptr, &step);
 }
 
+// What a kind's draw() drew, captured through a tether_draw.
+struct Drawing {
+    struct Line {
+        std::array<float, 3> a, b;
+        uint32_t rgba;
+    };
+    struct Triangle {
+        std::array<float, 3> a, b, c;
+        uint32_t rgba;
+    };
+    std::vector<Line> lines;
+    std::vector<Triangle> triangles;
+
+    tether_draw sink() {
+        return {this,
+                [](void *h, const float a[3], const float b[3], uint32_t rgba) {
+                    static_cast<Drawing *>(h)->lines.push_back({{a[0], a[1], a[2]}, {b[0], b[1], b[2]}, rgba});
+                },
+                [](void *h, const float a[3], const float b[3], const float c[3], uint32_t rgba) {
+                    static_cast<Drawing *>(h)->triangles.push_back(
+                        {{a[0], a[1], a[2]}, {b[0], b[1], b[2]}, {c[0], c[1], c[2]}, rgba});
+                }};
+    }
+};
+
+inline Drawing draw(const tether_constraint_kind &kind, Particles &p, Items &items) {
+    Drawing d;
+    const tether_particles view = p.view();
+    const tether_draw out = d.sink();
+    kind.draw(&view, items.data(), items.count(), &out);
+    return d;
+}
+
+inline Drawing draw(const tether_collider_kind &kind, Particles &p, Items &items) {
+    Drawing d;
+    const tether_particles view = p.view();
+    const tether_draw out = d.sink();
+    kind.draw(&view, items.data(), items.count(), nullptr, &out);
+    return d;
+}
+
+// The red, green and blue bytes of a TETHER_RGBA colour.
+inline std::array<int, 3> rgb(uint32_t rgba) { return {int(rgba & 255), int(rgba >> 8 & 255), int(rgba >> 16 & 255)}; }
+
 // What is wrong with a schema, one line per problem; empty when it is sound.
 inline std::vector<std::string> schema_problems(const tether_param *params, uint32_t count,
                                                 uint32_t item_size) {

@@ -267,4 +267,26 @@ TEST(Stick, InitRefusesBadItemsWithAMessage) {
     EXPECT_EQ(refused(0, 1, 1e19, true), "");
 }
 
+// draw(): one line per stick between its ends, white at rest, redder the
+// more it is stretched and bluer the more it is compressed, saturating at 20%.
+TEST(Stick, DrawsEachStickColouredByItsStrain) {
+    std::vector<std::array<int, 3>> colours;
+    for (float l : {1.0f, 1.1f, 1.2f, 1.5f, 0.9f, 0.8f}) {
+        OneStick s(kA, along(l), false, 1.0);
+        ASSERT_EQ(s.error, "");
+        const tether_test::Drawing d = tether_test::draw(stick(), s.p, s.items);
+        ASSERT_EQ(d.lines.size(), 1u);
+        EXPECT_EQ(d.lines[0].a, kA);
+        EXPECT_EQ(d.lines[0].b, along(l));
+        EXPECT_EQ(d.lines[0].rgba >> 24, 255u);
+        colours.push_back(tether_test::rgb(d.lines[0].rgba));
+    }
+    EXPECT_EQ(colours[0], (std::array<int, 3>{225, 225, 225}));
+    EXPECT_GT(colours[1][0], colours[1][2]);  // stretched: red over blue
+    EXPECT_EQ(colours[2], (std::array<int, 3>{235, 50, 40}));
+    EXPECT_EQ(colours[3], colours[2]);  // saturated
+    EXPECT_LT(colours[4][0], colours[4][2]);  // compressed: blue over red
+    EXPECT_EQ(colours[5], (std::array<int, 3>{50, 110, 235}));
+}
+
 }  // namespace
