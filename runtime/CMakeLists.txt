@@ -12,10 +12,27 @@ add_library(tether_runtime STATIC
   lua/lua_schema.cpp
   lua/lua_world.cpp
   lua/lua_host.cpp
+  lua/lua_render.cpp
   bench/reference_cloth_loop.cpp
+  render/gl_context.cpp
+  render/frame_renderer.cpp
+  render/png.cpp
+  render/camera.cpp
+  render/scene_capture.cpp
+  render/scene_view.cpp
+  render/inspector_panel.cpp
+  render/snapshot.cpp
+  render/film_strip.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/scene_test_source.cpp)
 target_include_directories(tether_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tether_runtime PUBLIC Tether::plugin_api PkgConfig::LUA ${CMAKE_DL_LIBS})
+# Pictures (render/): Dear ImGui (a static library, linked here once, never
+# into plugins) drawn by its prebuilt OpenGL3 backend into an EGL context
+# with no window; PNG by stb.
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
+target_link_libraries(tether_runtime PUBLIC PkgConfig::IMGUI PkgConfig::STB OpenGL::OpenGL OpenGL::EGL)
 
 add_executable(tether cli/main.cpp cli/options.cpp cli/run_command.cpp cli/test_command.cpp cli/plugins_command.cpp)
 target_link_libraries(tether PRIVATE tether_runtime)

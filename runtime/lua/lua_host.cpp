@@ -1,6 +1,7 @@
 #include "lua/lua_host.h"
 
 #include "lua/lua_handles.h"
+#include "lua/lua_render.h"
 
 #include <cstring>
 #include <filesystem>
@@ -90,6 +91,7 @@ LuaHost::LuaHost(PluginCatalog &catalog, const Args &args) : L_(luaL_newstate())
     lua_setfield(L_, -2, "args");
     lua_pushstring(L_, "0.1.0");
     lua_setfield(L_, -2, "version");
+    register_render(L_);  // tether.snapshot, tether.camera
     lua_pushvalue(L_, -1);
     lua_setglobal(L_, "tether");
     luaL_getsubtable(L_, LUA_REGISTRYINDEX, LUA_LOADED_TABLE);

@@ -1,0 +1,17 @@
+#pragma once
+// PNG files from images, by stb_image_write (Debian's libstb).
+#include "render/image.h"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace tether::render {
+
+std::vector<uint8_t> encode_png(const Image &image);
+
+// Writes the image as a PNG file; false with *error naming the path and the
+// reason when it cannot.
+bool write_png(const Image &image, const std::string &path, std::string *error);
+
+}  // namespace tether::render

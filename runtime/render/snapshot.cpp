@@ -1,0 +1,58 @@
+#include "render/snapshot.h"
+
+#include "render/frame_renderer.h"
+#include "render/png.h"
+#include "render/scene_view.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace tether::render {
+
+bool parse_size(const std::string &text, Size *out, std::string *why) {
+    int w = 0, h = 0, used = 0;
+    if (std::sscanf(text.c_str(), "%dx%d%n", &w, &h, &used) != 2 || used != int(text.size())) {
+        *why = "expected WIDTHxHEIGHT, e.g. 960x540";
+        return false;
+    }
+    if (w < 16 || h < 16 || w > 8192 || h > 8192) {
+        *why = "each side must be 16 to 8192 pixels";
+        return false;
+    }
+    *out = {w, h};
+    return true;
+}
+
+bool take_snapshot(World &world, const SceneInfo &info, const SnapshotOptions &options, Snapshot *out,
+                   std::string *error) {
+    if (options.camera && !check_camera(*options.camera, error)) return false;
+    FrameRenderer *renderer = FrameRenderer::get(error);
+    if (!renderer) return false;
+    const SceneCapture scene = capture_scene(world);
+    const Stats stats = world.stats();
+    const float w = float(options.size.width), h = float(options.size.height);
+    // A fixed width keeps the view's place a function of the picture's size.
+    const float panel_width = options.panel ? std::min(290.0f, std::floor(w / 2)) : 0;
+    out->panel = options.panel ? Rect{0, 0, panel_width, h} : Rect{};
+    out->view = {panel_width, 0, w, h};
+    const Camera camera =
+        options.camera ? *options.camera : fit_camera(scene.subject(), out->view.width() / h, scene.up);
+    return renderer->render(
+        options.size.width, options.size.height,
+        [&] {
+            draw_scene(*ImGui::GetBackgroundDrawList(), scene, camera, out->view);
+            if (options.panel) draw_inspector(info, stats, scene, out->panel);
+        },
+        &out->image, error);
+}
+
+bool write_snapshot(World &world, const SceneInfo &info, const SnapshotOptions &options, const std::string &path,
+                    std::string *error) {
+    Snapshot shot;
+    return take_snapshot(world, info, options, &shot, error) && write_png(shot.image, path, error);
+}
+
+}  // namespace tether::render
