@@ -34,7 +34,7 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 target_link_libraries(tether_runtime PUBLIC PkgConfig::IMGUI PkgConfig::STB OpenGL::OpenGL OpenGL::EGL)
 
-add_executable(tether cli/main.cpp cli/options.cpp cli/run_command.cpp cli/test_command.cpp cli/plugins_command.cpp)
+add_executable(tether cli/main.cpp cli/options.cpp cli/run_command.cpp cli/run_pictures.cpp cli/test_command.cpp cli/plugins_command.cpp)
 target_link_libraries(tether PRIVATE tether_runtime)
 # Plugins are opened at run time, so building `tether` builds them too.
 add_dependencies(tether verlet stick pin box_world plane)

@@ -1,7 +1,9 @@
 #include "cli/commands.h"
 #include "cli/json_writer.h"
 #include "cli/options.h"
+#include "cli/run_pictures.h"
 #include "lua/lua_host.h"
+#include "lua/lua_render.h"
 
 #include <chrono>
 #include <cstdio>
@@ -16,10 +18,11 @@ struct RunOptions {
     long long steps = 600;
     bool json = false;
     lua::Args set;
+    PictureOptions pictures;
 };
 
 std::vector<Option> run_options(RunOptions *o) {
-    return {
+    std::vector<Option> options = {
         {"--steps", "N", "steps to run after the scene is built (default 600)",
          [o](const std::string &v, std::string *why) {
              return parse_whole(v, 0, 1LL << 40, &o->steps) || (*why = "expected a whole number >= 0", false);
@@ -34,6 +37,8 @@ std::vector<Option> run_options(RunOptions *o) {
         {"--json", nullptr, "print one JSON object of results instead of a summary",
          [o](const std::string &, std::string *) { return o->json = true; }},
     };
+    for (Option &p : picture_options(&o->pictures)) options.push_back(std::move(p));
+    return options;
 }
 
 bool parse(const Arguments &args, RunOptions *o, std::string *error) {
@@ -84,7 +89,8 @@ void print_summary(const RunOptions &o, const Stats &s, const std::vector<std::s
 int run_command(const Arguments &args) {
     RunOptions o;
     std::string error;
-    if (!parse(args, &o, &error)) {
+    RunPictures pictures;
+    if (!parse(args, &o, &error) || !pictures.start(o.pictures, o.steps, &error)) {
         std::cerr << "tether run: " << error << "\n";
         return 2;
     }
@@ -95,10 +101,22 @@ int run_command(const Arguments &args) {
         std::cerr << "tether run: " << error << "\n";
         return 1;
     }
-    const auto start = std::chrono::steady_clock::now();
-    for (long long i = 0; i < o.steps; ++i) world->step();
-    const std::chrono::duration<double, std::milli> elapsed = std::chrono::steady_clock::now() - start;
+    // Only stepping is timed, not the film frames taken between.
+    std::chrono::duration<double, std::milli> elapsed{0};
+    pictures.stopped(*world, 0);
+    for (long long done = 0; done < o.steps;) {
+        const long long n = pictures.steps_to_next_stop(done);
+        const auto start = std::chrono::steady_clock::now();
+        for (long long i = 0; i < n; ++i) world->step();
+        elapsed += std::chrono::steady_clock::now() - start;
+        pictures.stopped(*world, done += n);
+    }
     const double ms_per_step = o.steps ? elapsed.count() / double(o.steps) : 0;
+    const std::optional<double> shown = o.pictures.timing ? std::optional(ms_per_step) : std::nullopt;
+    if (!pictures.finish(*world, {o.scene, catalog.loaded(), shown}, lua::scene_camera(host.state()), &error)) {
+        std::cerr << "tether run: " << error << "\n";
+        return 1;
+    }
 
     const Stats s = world->stats();
     if (o.json) print_json(o, s, catalog.loaded(), ms_per_step);

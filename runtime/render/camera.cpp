@@ -23,15 +23,6 @@ Vec3 unit(const Vec3 &a) {
 
 }  // namespace
 
-void Bounds::add(const float p[3]) {
-    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2])) return;
-    for (int k = 0; k < 3; ++k) min[k] = std::min(min[k], double(p[k])), max[k] = std::max(max[k], double(p[k]));
-}
-
-void Bounds::add(const Bounds &b) {
-    for (int k = 0; k < 3; ++k) min[k] = std::min(min[k], b.min[k]), max[k] = std::max(max[k], b.max[k]);
-}
-
 bool check_camera(const Camera &c, std::string *error) {
     const Vec3 view = sub(c.target, c.eye);
     const char *problem = !(c.fov_degrees > 0 && c.fov_degrees < 180) ? "the field of view must be in (0, 180) degrees"
@@ -43,15 +34,15 @@ bool check_camera(const Camera &c, std::string *error) {
     return !problem;
 }
 
-Camera fit_camera(const Bounds &box, double aspect, Vec3 up) {
-    Vec3 lo = box.empty() ? Vec3{0, 0, 0} : box.min, hi = box.empty() ? Vec3{0, 0, 0} : box.max;
-    const Vec3 centre = {(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2};
-    double half = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]}) / 2;
-    if (!(half > 1e-6)) {  // nothing, or one point: look at a metre around it
-        half = 0.5;
-        lo = add_scaled(centre, -half, {1, 1, 1});
-        hi = add_scaled(centre, half, {1, 1, 1});
+Camera fit_camera(const Points &points, double aspect, Vec3 up) {
+    Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+    for (const auto &p : points) {
+        if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2])) continue;
+        for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], double(p[k])), hi[k] = std::max(hi[k], double(p[k]));
     }
+    if (lo[0] > hi[0]) lo = hi = {0, 0, 0};
+    const Vec3 centre = {(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2};
+    const double half = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]}) / 2;
 
     // "In front" is +z, or +x when up is along z: a direction across up.
     up = unit(up);
@@ -66,13 +57,13 @@ Camera fit_camera(const Bounds &box, double aspect, Vec3 up) {
     const Vec3 forward = {-toward_eye[0], -toward_eye[1], -toward_eye[2]};
     const Vec3 cam_right = unit(cross(forward, up)), cam_up = cross(cam_right, forward);
     const double ty = 0.9 * std::tan(camera.fov_degrees * kPi / 360), tx = ty * aspect;
-    double distance = 0;
-    for (int k = 0; k < 8; ++k) {
-        const Vec3 corner = {k & 1 ? hi[0] : lo[0], k & 2 ? hi[1] : lo[1], k & 4 ? hi[2] : lo[2]};
-        const Vec3 o = sub(corner, centre);
-        // depth = distance + o·forward must exceed |x|/tx and |y|/ty.
+    // Nothing, or a single point, is framed as a metre around it.
+    double distance = half > 1e-6 ? 0 : 0.5 / ty;
+    for (const auto &p : points) {
+        const Vec3 o = {p[0] - centre[0], p[1] - centre[1], p[2] - centre[2]};
+        // The point's depth, distance + o·forward, must be at least |x|/tx and |y|/ty.
         const double need = std::max(std::fabs(dot(o, cam_right)) / tx, std::fabs(dot(o, cam_up)) / ty);
-        distance = std::max(distance, std::max(need, 0.05 * half) - dot(o, forward));
+        if (std::isfinite(need)) distance = std::max(distance, std::max(need, 0.05 * half) - dot(o, forward));
     }
     camera.eye = add_scaled(centre, distance, toward_eye);
     return camera;

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <string>
+#include <vector>
 
 namespace tether::render {
 
@@ -15,18 +16,13 @@ struct Camera {
     double fov_degrees = 40;  // vertical
 };
 
-// An axis-aligned box grown by the finite points added to it.
-struct Bounds {
-    Vec3 min{1e300, 1e300, 1e300}, max{-1e300, -1e300, -1e300};
-    void add(const float p[3]);
-    void add(const Bounds &b);
-    bool empty() const { return min[0] > max[0]; }
-};
+using Points = std::vector<std::array<float, 3>>;
 
-// The camera that looks at the box's centre from in front, a little to the
-// right and above (with `up` up), as close as it can while all eight corners
-// stay inside the middle 90% of a picture of the given width/height.
-Camera fit_camera(const Bounds &box, double aspect, Vec3 up = {0, 1, 0});
+// The camera that looks at the points' bounding-box centre from in front, a
+// little to the right and above (with `up` up), as close as it can while
+// every finite point stays inside the middle 90% of a picture of the given
+// width/height. With no points, or one, it frames a metre around them.
+Camera fit_camera(const Points &points, double aspect, Vec3 up = {0, 1, 0});
 
 // A point seen by the camera: pixel coordinates and distance in front of it.
 struct Seen {

@@ -41,8 +41,11 @@ bool FilmStrip::render(const Size &sheet, const std::optional<Camera> &camera, I
     }
     FrameRenderer *renderer = FrameRenderer::get(error);
     if (!renderer) return false;
-    Bounds all;
-    for (const SceneCapture &f : frames_) all.add(f.subject());
+    Points all;
+    for (const SceneCapture &f : frames_) {
+        const Points subject = f.subject();
+        all.insert(all.end(), subject.begin(), subject.end());
+    }
     const Camera shared = camera ? *camera : fit_camera(all, double(tw) / th, frames_.front().up);
     // Leftover pixels (sheet not a multiple of the grid) are split around the tiles.
     const float left = float(sheet.width - tw * grid.columns) / 2, top = float(sheet.height - th * grid.rows) / 2;

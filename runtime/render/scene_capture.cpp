@@ -32,13 +32,12 @@ SceneCapture capture_scene(World &world) {
     return scene;
 }
 
-Bounds SceneCapture::subject() const {
-    Bounds b;
-    for (const auto &p : particles) b.add(p.data());
-    if (!b.empty()) return b;
-    for (const Line &l : lines) b.add(l.a.data()), b.add(l.b.data());
-    for (const Triangle &t : triangles) b.add(t.a.data()), b.add(t.b.data()), b.add(t.c.data());
-    return b;
+Points SceneCapture::subject() const {
+    if (!particles.empty()) return particles;
+    Points drawn;
+    for (const Line &l : lines) drawn.push_back(l.a), drawn.push_back(l.b);
+    for (const Triangle &t : triangles) drawn.push_back(t.a), drawn.push_back(t.b), drawn.push_back(t.c);
+    return drawn;
 }
 
 }  // namespace tether::render

@@ -22,15 +22,15 @@ struct SceneCapture {
     };
     std::vector<Line> lines;
     std::vector<Triangle> triangles;
-    std::vector<std::array<float, 3>> particles;
+    Points particles;
     std::vector<uint8_t> immovable;  // per particle: inverse mass 0
     uint64_t step = 0;
     double time = 0;     // simulated seconds
     Vec3 up{0, 1, 0};    // against gravity, for a fitted camera
 
     // What the camera is fitted to: the particles, the things that move; or,
-    // with none, everything drawn. World pieces (a floor) may reach outside.
-    Bounds subject() const;
+    // with none, every point drawn. World pieces (a floor) may reach outside.
+    Points subject() const;
 };
 
 SceneCapture capture_scene(World &world);
