@@ -30,7 +30,7 @@ bool check_camera(const Camera &c, std::string *error) {
                           : !(length(c.up) > 0)                       ? "up has zero length"
                           : !(length(cross(unit(view), unit(c.up))) > 1e-6) ? "up is along the view direction"
                                                                             : nullptr;
-    if (problem) *error = std::string("camera: ") + problem;
+    if (problem) *error = problem;
     return !problem;
 }
 

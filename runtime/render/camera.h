@@ -49,8 +49,8 @@ private:
 
 namespace tether::render {
 
-// false with *error saying why the camera cannot take a picture: the eye on
-// the target, up along the view, a field of view outside (0°, 180°).
+// false with *error saying why the camera cannot take a picture ("the eye is
+// at the target", up along the view, a field of view outside (0°, 180°)).
 bool check_camera(const Camera &camera, std::string *error);
 
 }  // namespace tether::render

@@ -28,7 +28,7 @@ Grid grid_for(size_t frames) {
 
 bool FilmStrip::render(const Size &sheet, const std::optional<Camera> &camera, Image *out, std::string *error) const {
     if (frames_.empty()) return *error = "the film strip has no frames", false;
-    if (camera && !check_camera(*camera, error)) return false;
+    if (camera && !check_camera(*camera, error)) return *error = "camera: " + *error, false;
     const Grid grid = grid_for(frames_.size());
     const int tw = sheet.width / grid.columns, th = sheet.height / grid.rows;
     if (tw < kMinTileWidth || th < kMinTileHeight) {

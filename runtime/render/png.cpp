@@ -9,17 +9,22 @@
 namespace tether::render {
 
 std::vector<uint8_t> encode_png(const Image &image) {
-    // Trying all five row filters (stb's default) cost three times as long as
-    // one fixed filter on our pictures and gave larger files: flat backgrounds
-    // and thin lines compress best unfiltered.
+    // stb's defaults (every row tried with all five filters, compression
+    // level 8) took three times as long on a snapshot of the 128×128 cloth as
+    // no filter at the lowest level stb honours (5), for a file 3.5% smaller:
+    // flat backgrounds and thin lines need no filtering (snapshot_bench).
     stbi_write_force_png_filter = 0;
+    stbi_write_png_compression_level = 5;
+    std::vector<uint8_t> rgb(size_t(image.width) * image.height * 3);
+    for (size_t i = 0, n = rgb.size() / 3; i < n; ++i)
+        for (int k = 0; k < 3; ++k) rgb[3 * i + k] = image.rgba[4 * i + k];
     std::vector<uint8_t> bytes;
     stbi_write_png_to_func(
         [](void *context, void *data, int size) {
             auto *out = static_cast<std::vector<uint8_t> *>(context);
             out->insert(out->end(), static_cast<uint8_t *>(data), static_cast<uint8_t *>(data) + size);
         },
-        &bytes, image.width, image.height, 4, image.rgba.data(), image.width * 4);
+        &bytes, image.width, image.height, 3, rgb.data(), image.width * 3);
     return bytes;
 }
 

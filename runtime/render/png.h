@@ -1,5 +1,6 @@
 #pragma once
-// PNG files from images, by stb_image_write (Debian's libstb).
+// PNG files from images, by stb_image_write (Debian's libstb): 8-bit RGB,
+// since every picture is opaque.
 #include "render/image.h"
 
 #include <cstdint>

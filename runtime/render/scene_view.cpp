@@ -106,7 +106,12 @@ void draw_lines(ImDrawList &list, const SceneCapture &scene, const Projection &v
         layer.add(float((a[2] + b[2]) / 2), i);
     }
     layer.sort();
+    // Without antialiasing a stick keeps its strain colour instead of fading
+    // into the background at its edges, and the PNG is half the size.
+    const ImDrawListFlags flags = list.Flags;
+    list.Flags &= ~ImDrawListFlags_AntiAliasedLines;
     for (const auto &[depth, i] : layer.order) list.AddLine(at(seen[i][0]), at(seen[i][1]), scene.lines[i].rgba);
+    list.Flags = flags;
 }
 
 void draw_dots(ImDrawList &list, std::vector<Dot> &dots) {

@@ -8,16 +8,19 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 namespace tether::render {
 
 bool parse_size(const std::string &text, Size *out, std::string *why) {
-    int w = 0, h = 0, used = 0;
-    if (std::sscanf(text.c_str(), "%dx%d%n", &w, &h, &used) != 2 || used != int(text.size())) {
+    const size_t x = text.find('x');
+    const auto digits = [](const std::string &s) {
+        return !s.empty() && s.size() <= 5 && s.find_first_not_of("0123456789") == std::string::npos;
+    };
+    if (x == std::string::npos || !digits(text.substr(0, x)) || !digits(text.substr(x + 1))) {
         *why = "expected WIDTHxHEIGHT, e.g. 960x540";
         return false;
     }
+    const int w = std::stoi(text.substr(0, x)), h = std::stoi(text.substr(x + 1));
     if (w < 16 || h < 16 || w > 8192 || h > 8192) {
         *why = "each side must be 16 to 8192 pixels";
         return false;
@@ -28,7 +31,7 @@ bool parse_size(const std::string &text, Size *out, std::string *why) {
 
 bool take_snapshot(World &world, const SceneInfo &info, const SnapshotOptions &options, Snapshot *out,
                    std::string *error) {
-    if (options.camera && !check_camera(*options.camera, error)) return false;
+    if (options.camera && !check_camera(*options.camera, error)) return *error = "camera: " + *error, false;
     FrameRenderer *renderer = FrameRenderer::get(error);
     if (!renderer) return false;
     const SceneCapture scene = capture_scene(world);
