@@ -23,6 +23,7 @@ add_library(tether_runtime STATIC
   render/inspector_panel.cpp
   render/snapshot.cpp
   render/film_strip.cpp
+  render/plot.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/scene_test_source.cpp)
 target_include_directories(tether_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tether_runtime PUBLIC Tether::plugin_api PkgConfig::LUA ${CMAKE_DL_LIBS})
