@@ -4,6 +4,7 @@ include(GoogleTest)
 
 add_subdirectory(plugins)
 add_subdirectory(runtime)
+add_subdirectory(render)
 add_subdirectory(benchmarks)
 
 tether_add_scene_tests(${CMAKE_CURRENT_SOURCE_DIR}/scenes)
