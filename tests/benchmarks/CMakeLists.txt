@@ -8,3 +8,11 @@ add_dependencies(stick_kernel_bench stick)
 
 add_test(NAME stick_kernel_bench_smoke COMMAND stick_kernel_bench --benchmark_min_time=0.01)
 set_tests_properties(stick_kernel_bench_smoke PROPERTIES LABELS bench)
+
+add_executable(snapshot_bench snapshot_bench.cpp)
+target_link_libraries(snapshot_bench PRIVATE tether_runtime benchmark::benchmark_main)
+target_include_directories(snapshot_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../render)
+target_compile_definitions(snapshot_bench PRIVATE TETHER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(snapshot_bench verlet stick)
+add_test(NAME snapshot_bench_smoke COMMAND snapshot_bench --benchmark_min_time=0.01)
+set_tests_properties(snapshot_bench_smoke PROPERTIES LABELS bench)
