@@ -55,13 +55,13 @@ end)
 
 test("the scene's camera is used until tether.camera() resets it", function()
   local w = hanging_cloth(5)
-  local fitted = snapshot_bytes { world = w, size = "320x180" }
-  tether.camera { eye = { 0.5, -0.5, 3 }, target = { 0.5, -0.5, 0 }, fov = 30 }
-  local chosen = snapshot_bytes { world = w, size = "320x180" }
-  local again = snapshot_bytes { world = w, size = "320x180" }
+  local function picture(camera) return snapshot_bytes { world = w, size = "320x180", camera = camera } end
+  local front = { eye = { 0.5, -0.5, 3 }, target = { 0.5, -0.5, 0 }, fov = 30 }
+  local fitted = picture()
+  tether.camera(front)
+  local chosen, again = picture(), picture()
   tether.camera()
-  local refitted = snapshot_bytes { world = w, size = "320x180" }
-  local per_call = snapshot_bytes { world = w, size = "320x180", camera = { eye = { 0.5, -0.5, 3 }, target = { 0.5, -0.5, 0 }, fov = 30 } }
+  local refitted, per_call = picture(), picture(front)
   expect(chosen == fitted, "the chosen camera changes the picture"):is_false()
   expect(chosen == again, "and keeps it"):is_true()
   expect(refitted == fitted, "reset: fitted again"):is_true()
