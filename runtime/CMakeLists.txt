@@ -19,7 +19,8 @@ add_library(tether_runtime STATIC
   render/png.cpp
   render/camera.cpp
   render/scene_capture.cpp
-  render/scene_view.cpp
+  render/scene_mesh.cpp
+  render/scene_pass.cpp
   render/inspector_panel.cpp
   render/snapshot.cpp
   render/film_strip.cpp

@@ -54,42 +54,33 @@ Camera fit_camera(const Points &points, double aspect, Vec3 up) {
     Camera camera;
     camera.up = up;
     camera.target = centre;
-    const Vec3 forward = {-toward_eye[0], -toward_eye[1], -toward_eye[2]};
-    const Vec3 cam_right = unit(cross(forward, up)), cam_up = cross(cam_right, forward);
+    camera.eye = add_scaled(centre, 1, toward_eye);  // the direction; the distance is found below
+    const CameraFrame frame(camera);
     const double ty = 0.9 * std::tan(camera.fov_degrees * kPi / 360), tx = ty * aspect;
     // Nothing, or a single point, is framed as a metre around it.
     double distance = half > 1e-6 ? 0 : 0.5 / ty;
     for (const auto &p : points) {
         const Vec3 o = {p[0] - centre[0], p[1] - centre[1], p[2] - centre[2]};
         // The point's depth, distance + o·forward, must be at least |x|/tx and |y|/ty.
-        const double need = std::max(std::fabs(dot(o, cam_right)) / tx, std::fabs(dot(o, cam_up)) / ty);
-        if (std::isfinite(need)) distance = std::max(distance, std::max(need, 0.05 * half) - dot(o, forward));
+        const double need = std::max(std::fabs(dot(o, frame.right())) / tx, std::fabs(dot(o, frame.up())) / ty);
+        if (std::isfinite(need)) distance = std::max(distance, std::max(need, 0.05 * half) - dot(o, frame.forward()));
     }
     camera.eye = add_scaled(centre, distance, toward_eye);
     return camera;
 }
 
-Projection::Projection(const Camera &c, const Rect &viewport) : eye_(c.eye) {
+CameraFrame::CameraFrame(const Camera &c) : eye_(c.eye) {
     forward_ = unit(sub(c.target, c.eye));
     right_ = unit(cross(forward_, c.up));
     up_ = cross(right_, forward_);
-    focal_ = viewport.height() / 2 / std::tan(c.fov_degrees * kPi / 360);
-    cx_ = viewport.x0 + viewport.width() / 2;
-    cy_ = viewport.y0 + viewport.height() / 2;
-    near_ = std::max(1e-9, 1e-4 * length(sub(c.target, c.eye)));
+    near_ = std::max(1e-9, 1e-3 * length(sub(c.target, c.eye)));
 }
 
-Vec3 Projection::to_camera(const float p[3]) const {
+Vec3 CameraFrame::to_camera(const float p[3]) const {
     const Vec3 o = {p[0] - eye_[0], p[1] - eye_[1], p[2] - eye_[2]};
     return {dot(o, right_), dot(o, up_), dot(o, forward_)};
 }
 
-Seen Projection::to_pixels(const Vec3 &c) const {
-    return {float(cx_ + focal_ * c[0] / c[2]), float(cy_ - focal_ * c[1] / c[2]), float(c[2])};
-}
-
-Vec3 Projection::ray(const float p[3]) const {
-    return unit({p[0] - eye_[0], p[1] - eye_[1], p[2] - eye_[2]});
-}
+Vec3 CameraFrame::ray(const float p[3]) const { return unit({p[0] - eye_[0], p[1] - eye_[1], p[2] - eye_[2]}); }
 
 }  // namespace tether::render

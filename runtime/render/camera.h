@@ -1,8 +1,6 @@
 #pragma once
-// Where a picture looks from, and how world points land on its pixels: a
-// pinhole camera with a vertical field of view, projecting into a rectangle.
-#include "render/image.h"
-
+// Where a picture looks from: a pinhole camera with a vertical field of
+// view, fitted to a scene or given by it.
 #include <array>
 #include <string>
 #include <vector>
@@ -24,25 +22,24 @@ using Points = std::vector<std::array<float, 3>>;
 // width/height. With no points, or one, it frames a metre around them.
 Camera fit_camera(const Points &points, double aspect, Vec3 up = {0, 1, 0});
 
-// A point seen by the camera: pixel coordinates and distance in front of it.
-struct Seen {
-    float x, y, depth;
-};
-
-class Projection {
+// The camera's axes: world points into camera coordinates.
+class CameraFrame {
 public:
-    Projection(const Camera &camera, const Rect &viewport);
-    // Camera coordinates: right, up, and depth along the view direction.
+    explicit CameraFrame(const Camera &camera);
+    // Right, up, and depth along the view direction.
     Vec3 to_camera(const float p[3]) const;
-    Seen to_pixels(const Vec3 &c) const;
-    // Points nearer than this are behind the picture; lines are cut there.
-    double near() const { return near_; }
     // The unit direction from the eye toward p.
     Vec3 ray(const float p[3]) const;
+    // Unit: right and up in the picture, forward into it.
+    const Vec3 &right() const { return right_; }
+    const Vec3 &up() const { return up_; }
+    const Vec3 &forward() const { return forward_; }
+    // Nearer than this is behind the picture: a thousandth of the way to the target.
+    double near() const { return near_; }
 
 private:
     Vec3 eye_, right_, up_, forward_;
-    double focal_, cx_, cy_, near_;
+    double near_;
 };
 
 }  // namespace tether::render

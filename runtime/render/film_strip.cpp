@@ -2,7 +2,8 @@
 
 #include "render/frame_renderer.h"
 #include "render/png.h"
-#include "render/scene_view.h"
+#include "render/scene_mesh.h"
+#include "render/scene_pass.h"
 
 #include <imgui.h>
 
@@ -49,14 +50,19 @@ bool FilmStrip::render(const Size &sheet, const std::optional<Camera> &camera, I
     const Camera shared = camera ? *camera : fit_camera(all, double(tw) / th, frames_.front().up);
     // Leftover pixels (sheet not a multiple of the grid) are split around the tiles.
     const float left = float(sheet.width - tw * grid.columns) / 2, top = float(sheet.height - th * grid.rows) / 2;
+    std::vector<SceneMesh> tiles;
+    for (size_t i = 0; i < frames_.size(); ++i) {
+        const float x = left + float(int(i) % grid.columns * tw), y = top + float(int(i) / grid.columns * th);
+        tiles.push_back(build_scene_mesh(frames_[i], shared, {x, y, x + float(tw), y + float(th)}));
+    }
     return renderer->render(
         sheet.width, sheet.height,
         [&] {
             ImDrawList &list = *ImGui::GetBackgroundDrawList();
             for (size_t i = 0; i < frames_.size(); ++i) {
-                const float x = left + float(int(i) % grid.columns * tw), y = top + float(int(i) / grid.columns * th);
-                const Rect tile{x, y, x + float(tw), y + float(th)};
-                draw_scene(list, frames_[i], shared, tile);
+                const Rect &tile = tiles[i].viewport;
+                const float x = tile.x0, y = tile.y0;
+                add_scene_pass(list, tiles[i]);
                 list.AddRect(ImVec2(tile.x0, tile.y0), ImVec2(tile.x1, tile.y1), kTileEdge);
                 char caption[64];
                 std::snprintf(caption, sizeof caption, "step %llu  %.2f s", (unsigned long long)frames_[i].step,

@@ -55,6 +55,7 @@ std::unique_ptr<GlContext> GlContext::create(std::string *error) {
     }
     glGenFramebuffers(1, &gl->framebuffer_);
     glGenRenderbuffers(1, &gl->colour_);
+    glGenRenderbuffers(1, &gl->depth_);
     return gl;
 }
 
@@ -63,6 +64,7 @@ GlContext::~GlContext() {
     if (context_) {
         if (framebuffer_) {
             glDeleteRenderbuffers(1, &colour_);
+            glDeleteRenderbuffers(1, &depth_);
             glDeleteFramebuffers(1, &framebuffer_);
         }
         eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
@@ -77,6 +79,9 @@ bool GlContext::target(int width, int height, std::string *error) {
         glBindRenderbuffer(GL_RENDERBUFFER, colour_);
         glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
         glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour_);
+        glBindRenderbuffer(GL_RENDERBUFFER, depth_);
+        glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
         width_ = width, height_ = height;
     }
     if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {

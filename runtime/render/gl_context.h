@@ -1,7 +1,7 @@
 #pragma once
 // An OpenGL 3.3 core context with no window, no display and no GPU: EGL on
 // Mesa's surfaceless platform (llvmpipe renders on the CPU), drawing into a
-// framebuffer object that is read back with glReadPixels.
+// framebuffer object (colour and depth) that is read back with glReadPixels.
 #include "render/image.h"
 
 #include <memory>
@@ -27,7 +27,7 @@ private:
     GlContext() = default;
     void *display_ = nullptr;  // EGLDisplay
     void *context_ = nullptr;  // EGLContext
-    unsigned framebuffer_ = 0, colour_ = 0;
+    unsigned framebuffer_ = 0, colour_ = 0, depth_ = 0;
     int width_ = 0, height_ = 0;
 };
 

@@ -2,7 +2,8 @@
 
 #include "render/frame_renderer.h"
 #include "render/png.h"
-#include "render/scene_view.h"
+#include "render/scene_mesh.h"
+#include "render/scene_pass.h"
 
 #include <imgui.h>
 
@@ -43,10 +44,11 @@ bool take_snapshot(World &world, const SceneInfo &info, const SnapshotOptions &o
     out->view = {panel_width, 0, w, h};
     const Camera camera =
         options.camera ? *options.camera : fit_camera(scene.subject(), out->view.width() / h, scene.up);
+    const SceneMesh mesh = build_scene_mesh(scene, camera, out->view);
     return renderer->render(
         options.size.width, options.size.height,
         [&] {
-            draw_scene(*ImGui::GetBackgroundDrawList(), scene, camera, out->view);
+            add_scene_pass(*ImGui::GetBackgroundDrawList(), mesh);
             if (options.panel) draw_inspector(info, stats, scene, out->panel);
         },
         &out->image, error);

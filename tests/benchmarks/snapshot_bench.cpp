@@ -1,5 +1,6 @@
 // What a picture costs: a snapshot of the 128×128 reference cloth (16,384
-// particles, 48,641 sticks, hung for a second so the strain colours vary) at
+// particles, 48,641 sticks; 32 iterations, half a second of hanging, so it
+// spreads over the view and its strain colours vary) at
 // the default 960×540 — whole, as `tether run --snapshot` and
 // tether.snapshot pay it (capture, draw lists, llvmpipe render, read back,
 // PNG, file), and by stage. Wall time: llvmpipe renders on its own threads.
@@ -22,7 +23,7 @@ using namespace tether::render;
 
 tether_test::Scene &cloth() {
     static tether_test::Scene scene("local w = tether.load('" TETHER_SOURCE_DIR
-                                    "/scripts/cloth.lua', { n = 128 })\nw:step(60)");
+                                    "/scripts/cloth.lua', { n = 128, iterations = 32 })\nw:step(30)");
     return scene;
 }
 

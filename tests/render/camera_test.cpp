@@ -2,6 +2,7 @@
 // viewport; a fitted camera frames every point tightly; bad cameras are
 // refused with the reason.
 #include "render/camera.h"
+#include "render/scene_mesh.h"
 
 #include <gtest/gtest.h>
 
@@ -10,32 +11,46 @@
 namespace {
 
 using tether::render::Camera;
-using tether::render::Projection;
+using tether::render::CameraFrame;
 using tether::render::Rect;
 
 constexpr double kPi = 3.14159265358979323846;
 
-// How far from the viewport's centre a point lands, as a fraction of the
+// How far from the picture's centre a point lands, as a fraction of the
 // half-width or half-height, whichever is larger.
-double reach(const Projection &view, const Rect &r, const std::array<float, 3> &p) {
-    const tether::render::Seen s = view.to_pixels(view.to_camera(p.data()));
-    return std::max(std::fabs(s.x - (r.x0 + r.x1) / 2) / (r.width() / 2),
-                    std::fabs(s.y - (r.y0 + r.y1) / 2) / (r.height() / 2));
+double reach(const Camera &c, double aspect, const std::array<float, 3> &p) {
+    const tether::render::Vec3 v = CameraFrame(c).to_camera(p.data());
+    const double t = std::tan(c.fov_degrees * kPi / 360);
+    return std::max(std::fabs(v[0]) / (v[2] * t * aspect), std::fabs(v[1]) / (v[2] * t));
 }
 
-TEST(Camera, ProjectsByTheFieldOfViewIntoTheViewport) {
-    Camera c;  // at (0, 0, 5) looking at the origin, y up, 40°
+// Where the mesh's matrix puts a point: pixel x, y (rows down) and depth in [-1, 1].
+std::array<double, 3> pixel(const tether::render::SceneMesh &mesh, const std::array<float, 3> &p) {
+    const auto &m = mesh.view_projection;  // column-major
+    double clip[4];
+    for (int row = 0; row < 4; ++row)
+        clip[row] = m[row] * p[0] + m[4 + row] * p[1] + m[8 + row] * p[2] + m[12 + row];
+    const Rect &r = mesh.viewport;
+    return {r.x0 + (clip[0] / clip[3] + 1) / 2 * r.width(), r.y1 - (clip[1] / clip[3] + 1) / 2 * r.height(),
+            clip[2] / clip[3]};
+}
+
+TEST(Camera, MeshMatrixIsThePinholeOfTheFieldOfViewInTheViewport) {
+    tether::render::SceneCapture scene;
+    scene.particles = {{0, 0, 0}, {1, 0.5f, 0}, {0, 0, -20}};
+    scene.immovable = {0, 0, 0};
     const Rect r{100, 50, 500, 350};  // 400 × 300, centre (300, 200)
-    const Projection view(c, r);
-    const float origin[3] = {0, 0, 0}, right_up[3] = {1, 0.5f, 0};
-    const tether::render::Seen o = view.to_pixels(view.to_camera(origin));
-    EXPECT_FLOAT_EQ(o.x, 300);
-    EXPECT_FLOAT_EQ(o.y, 200);
-    EXPECT_FLOAT_EQ(o.depth, 5);
-    const double focal = 150 / std::tan(20 * kPi / 180);
-    const tether::render::Seen p = view.to_pixels(view.to_camera(right_up));
-    EXPECT_NEAR(p.x, 300 + focal * 1 / 5, 1e-3);
-    EXPECT_NEAR(p.y, 200 - focal * 0.5 / 5, 1e-3);  // up in the world is up in the picture
+    const tether::render::SceneMesh mesh = tether::render::build_scene_mesh(scene, Camera{}, r);  // eye (0, 0, 5), 40°
+    const std::array<double, 3> o = pixel(mesh, {0, 0, 0}), p = pixel(mesh, {1, 0.5f, 0});
+    EXPECT_NEAR(o[0], 300, 1e-3);
+    EXPECT_NEAR(o[1], 200, 1e-3);
+    const double s = 150 / std::tan(20 * kPi / 180);  // pixels per unit at unit depth
+    EXPECT_NEAR(p[0], 300 + s * 1 / 5, 1e-3);
+    EXPECT_NEAR(p[1], 200 - s * 0.5 / 5, 1e-3);  // up in the world is up in the picture
+    // Depth: nearer is smaller, and the farthest point is just inside the far plane.
+    EXPECT_LT(o[2], pixel(mesh, {0, 0, -10})[2]);
+    EXPECT_LT(pixel(mesh, {0, 0, -20})[2], 1);
+    EXPECT_GT(pixel(mesh, {0, 0, -20})[2], 0.99);
 }
 
 TEST(Camera, FittedCameraKeepsEveryPointInsideNinetyPercentAndTouchesIt) {
@@ -44,10 +59,8 @@ TEST(Camera, FittedCameraKeepsEveryPointInsideNinetyPercentAndTouchesIt) {
         for (int i = 0; i < 20; ++i) cloth.push_back({float(i) / 19 + 3, -float(j) / 19, 0.3f * std::sin(float(i))});
     for (double aspect : {0.5, 1.0, 16.0 / 9}) {
         const Camera c = tether::render::fit_camera(cloth, aspect);
-        const Rect r{0, 0, float(300 * aspect), 300};
-        const Projection view(c, r);
         double worst = 0;
-        for (const auto &p : cloth) worst = std::max(worst, reach(view, r, p));
+        for (const auto &p : cloth) worst = std::max(worst, reach(c, aspect, p));
         EXPECT_LE(worst, 0.9 + 1e-6) << "aspect " << aspect;
         EXPECT_GE(worst, 0.85) << "aspect " << aspect;  // tight, not framed from afar
     }
