@@ -5,12 +5,16 @@
 // tether.snapshot pay it (capture, draw lists, llvmpipe render, read back,
 // PNG, file), and by stage. Wall time: llvmpipe renders on its own threads.
 //   snapshot_bench --benchmark_repetitions=10 --benchmark_report_aggregates_only=true
+#include "render/frame_renderer.h"
 #include "render/png.h"
 #include "render/scene_capture.h"
+#include "render/scene_mesh.h"
+#include "render/scene_pass.h"
 #include "render/snapshot.h"
 #include "render_fixture.h"
 
 #include <benchmark/benchmark.h>
+#include <imgui.h>
 #include <stb_image_write.h>
 
 #include <cstdio>
@@ -54,6 +58,62 @@ void BM_Render(benchmark::State &state) {
         if (!take_snapshot(cloth().world(), kInfo, SnapshotOptions{}, &shot, &error)) state.SkipWithError(error.c_str());
 }
 BENCHMARK(BM_Render)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Why the scene is drawn by its own GL pass and not as ImGui shapes: the
+// cloth's sticks, as GL_LINES in a depth-tested pass...
+const SceneMesh &cloth_mesh() {
+    static const SceneMesh mesh = [] {
+        const SceneCapture scene = capture_scene(cloth().world());
+        return build_scene_mesh(scene, fit_camera(scene.subject(), 670.0 / 540), {290, 0, 960, 540});
+    }();
+    return mesh;
+}
+
+void BM_SticksAsGlLines(benchmark::State &state) {
+    SceneMesh lines_only;
+    lines_only.lines = cloth_mesh().lines;
+    lines_only.view_projection = cloth_mesh().view_projection;
+    lines_only.viewport = cloth_mesh().viewport;
+    std::string error;
+    FrameRenderer *renderer = FrameRenderer::get(&error);
+    Image image;
+    for (auto _ : state)
+        if (!renderer || !renderer->render(960, 540, [&] { add_scene_pass(*ImGui::GetBackgroundDrawList(), lines_only); },
+                                           &image, &error))
+            state.SkipWithError(error.c_str());
+}
+BENCHMARK(BM_SticksAsGlLines)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// ...against the same sticks, projected by the same matrix, as ImGui lines
+// (a quad each, without antialiasing).
+void BM_SticksAsImGuiLines(benchmark::State &state) {
+    const SceneMesh &mesh = cloth_mesh();
+    const auto &m = mesh.view_projection;
+    std::vector<ImVec2> ends;
+    for (const MeshVertex &v : mesh.lines) {
+        double clip[4];
+        for (int row = 0; row < 4; ++row) clip[row] = m[row] * v.x + m[4 + row] * v.y + m[8 + row] * v.z + m[12 + row];
+        const Rect &r = mesh.viewport;
+        ends.push_back(ImVec2(float(r.x0 + (clip[0] / clip[3] + 1) / 2 * r.width()),
+                              float(r.y1 - (clip[1] / clip[3] + 1) / 2 * r.height())));
+    }
+    std::string error;
+    FrameRenderer *renderer = FrameRenderer::get(&error);
+    Image image;
+    for (auto _ : state) {
+        const bool ok = renderer && renderer->render(
+                                        960, 540,
+                                        [&] {
+                                            ImDrawList &list = *ImGui::GetBackgroundDrawList();
+                                            list.Flags &= ~ImDrawListFlags_AntiAliasedLines;
+                                            for (size_t i = 0; i + 1 < ends.size(); i += 2)
+                                                list.AddLine(ends[i], ends[i + 1], mesh.lines[i].rgba);
+                                        },
+                                        &image, &error);
+        if (!ok) state.SkipWithError(error.c_str());
+    }
+}
+BENCHMARK(BM_SticksAsImGuiLines)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 const Image &cloth_image() {
     static const Image image = [] {
