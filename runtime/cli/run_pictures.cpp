@@ -37,8 +37,7 @@ long long RunPictures::steps_to_next_stop(long long done) const {
 }
 
 void RunPictures::stopped(World &world, long long done) {
-    // Every K steps, and the last step whatever K.
-    if (!options_.film.empty() && (done % options_.every == 0 || done == steps_)) film_.add(world);
+    if (!options_.film.empty() && render::film_frame_due(done, steps_, options_.every)) film_.add(world);
 }
 
 bool RunPictures::finish(World &world, const render::SceneInfo &info, const std::optional<render::Camera> &camera,

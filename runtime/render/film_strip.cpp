@@ -27,6 +27,8 @@ Grid grid_for(size_t frames) {
     return {columns, int((frames + columns - 1) / columns)};
 }
 
+bool film_frame_due(long long done, long long steps, long long every) { return done % every == 0 || done == steps; }
+
 bool FilmStrip::render(const Size &sheet, const std::optional<Camera> &camera, Image *out, std::string *error) const {
     if (frames_.empty()) return *error = "the film strip has no frames", false;
     if (camera && !check_camera(*camera, error)) return *error = "camera: " + *error, false;

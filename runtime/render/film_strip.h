@@ -20,6 +20,10 @@ struct Grid {
 };
 Grid grid_for(size_t frames);
 
+// Whether a film of a run of `steps` steps takes a frame after `done` of
+// them: at 0, every, 2·every, … and at the last step, whatever `every`.
+bool film_frame_due(long long done, long long steps, long long every);
+
 class FilmStrip {
 public:
     void add(World &world) { frames_.push_back(capture_scene(world)); }

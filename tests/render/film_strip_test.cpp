@@ -19,6 +19,17 @@ TEST(FilmStrip, GridIsAsSquareAsTheCountAllows) {
     }
 }
 
+TEST(FilmStrip, FramesAreTakenEveryKStepsAndAtTheLast) {
+    std::vector<long long> due;
+    for (long long done = 0; done <= 20; ++done)
+        if (tether::render::film_frame_due(done, 20, 7)) due.push_back(done);
+    EXPECT_EQ(due, (std::vector<long long>{0, 7, 14, 20}));
+    due.clear();
+    for (long long done = 0; done <= 600; ++done)
+        if (tether::render::film_frame_due(done, 600, 75)) due.push_back(done);
+    EXPECT_EQ(due.size(), 9u);  // 0, 75, …, 600
+}
+
 // The row of the immovable particle's red dot within a tile (-1 if none).
 int red_row(const Image &image, int x0, int y0, int w, int h) {
     for (int y = y0; y < y0 + h; ++y)
