@@ -3,7 +3,8 @@
 // spreads over the view and its strain colours vary) at
 // the default 960×540 — whole, as `tether run --snapshot` and
 // tether.snapshot pay it (capture, draw lists, llvmpipe render, read back,
-// PNG, file), and by stage. Wall time: llvmpipe renders on its own threads.
+// PNG, file), and by stage. Wall time, and CPU time of all threads (llvmpipe
+// renders on its own), which is the work when other processes share the cores.
 //   snapshot_bench --benchmark_repetitions=10 --benchmark_report_aggregates_only=true
 #include "render/frame_renderer.h"
 #include "render/png.h"
@@ -42,13 +43,13 @@ void BM_SnapshotToFile(benchmark::State &state) {
     std::remove(path);
     state.counters["particles"] = double(cloth().world().particles().size());
 }
-BENCHMARK(BM_SnapshotToFile)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_SnapshotToFile)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 
 // Stages: World::draw and the particles copied out...
 void BM_Capture(benchmark::State &state) {
     for (auto _ : state) benchmark::DoNotOptimize(capture_scene(cloth().world()));
 }
-BENCHMARK(BM_Capture)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Capture)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 
 // ...then projected into draw lists, rendered and read back (capture included)...
 void BM_Render(benchmark::State &state) {
@@ -57,7 +58,7 @@ void BM_Render(benchmark::State &state) {
     for (auto _ : state)
         if (!take_snapshot(cloth().world(), kInfo, SnapshotOptions{}, &shot, &error)) state.SkipWithError(error.c_str());
 }
-BENCHMARK(BM_Render)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Render)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 
 // Why the scene is drawn by its own GL pass and not as ImGui shapes: the
 // cloth's sticks, as GL_LINES in a depth-tested pass...
@@ -82,7 +83,7 @@ void BM_SticksAsGlLines(benchmark::State &state) {
                                            &image, &error))
             state.SkipWithError(error.c_str());
 }
-BENCHMARK(BM_SticksAsGlLines)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_SticksAsGlLines)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 
 // ...against the same sticks, projected by the same matrix, as ImGui lines
 // (a quad each, without antialiasing).
@@ -113,7 +114,7 @@ void BM_SticksAsImGuiLines(benchmark::State &state) {
         if (!ok) state.SkipWithError(error.c_str());
     }
 }
-BENCHMARK(BM_SticksAsImGuiLines)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_SticksAsImGuiLines)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 
 const Image &cloth_image() {
     static const Image image = [] {
@@ -131,7 +132,7 @@ void BM_EncodePng(benchmark::State &state) {
     for (auto _ : state) bytes = encode_png(cloth_image()).size();
     state.counters["bytes"] = double(bytes);
 }
-BENCHMARK(BM_EncodePng)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_EncodePng)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 
 // ...against stb's defaults: all five filters tried on every row, level 8.
 void BM_EncodePngEveryFilter(benchmark::State &state) {
@@ -146,6 +147,6 @@ void BM_EncodePngEveryFilter(benchmark::State &state) {
     }
     state.counters["bytes"] = double(bytes);
 }
-BENCHMARK(BM_EncodePngEveryFilter)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_EncodePngEveryFilter)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 
 }  // namespace
