@@ -3,8 +3,9 @@
 // (pushed back a little, so lines lying on them win), lines, particles, then
 // round markers lifted toward the eye, so a dot stays in front of the lines
 // that meet at it. It joins an ImGui frame as a callback command in a draw
-// list, so the inspector and captions are drawn over it in the same frame;
-// one GL_LINES vertex pair per stick cost a quarter of what ImGui's quads did.
+// list, so the inspector and captions are drawn over it in the same frame.
+// A GL_LINES vertex pair per stick took about half the CPU time of ImGui's
+// quads for the same 48,641 sticks (snapshot_bench), and gives depth.
 #include "render/scene_mesh.h"
 
 struct ImDrawList;
