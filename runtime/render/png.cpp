@@ -10,9 +10,9 @@ namespace tether::render {
 
 std::vector<uint8_t> encode_png(const Image &image) {
     // stb's defaults (every row tried with all five filters, compression
-    // level 8) took three times as long on a snapshot of the 128×128 cloth as
-    // no filter at the lowest level stb honours (5), for a file 3.5% smaller:
-    // flat backgrounds and thin lines need no filtering (snapshot_bench).
+    // level 8) took three to four times as long on a snapshot of the 128×128
+    // cloth as no filter at the lowest level stb honours (5), and made a file
+    // 40% larger: flat backgrounds and thin lines want no filter (snapshot_bench).
     stbi_write_force_png_filter = 0;
     stbi_write_png_compression_level = 5;
     std::vector<uint8_t> rgb(size_t(image.width) * image.height * 3);
