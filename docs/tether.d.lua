@@ -190,6 +190,15 @@ tether = {}
 ---@return tether.World
 function tether.world(params) end
 
+---Writes a PNG picture of a world (default: the last created).
+---@param path string
+---@param options? {world?: tether.World, size?: string, camera?: table, panel?: boolean, name?: string, ms_per_step?: number}
+function tether.snapshot(path, options) end
+
+---Sets the camera of later pictures; with no argument, pictures fit the scene again.
+---@param camera? {eye?: tether.Vec3, target?: tether.Vec3, up?: tether.Vec3, fov?: number}
+function tether.camera(camera) end
+
 ---Runs a scene file with tether.args = args; returns the world it returned, else the last it created,
 ---followed by whatever the scene returned after its world (its bodies, for a test).
 ---@param path string

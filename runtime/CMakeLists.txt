@@ -18,15 +18,28 @@ add_library(tether_runtime_objects OBJECT
   core/contacts.cpp
   core/islands.cpp
   core/world.cpp
+  core/world_draw.cpp
   plugins/plugin_catalog.cpp
   lua/lua_schema.cpp
   lua/lua_world.cpp
   lua/lua_module.cpp
   lua/lua_host.cpp
+  lua/lua_render.cpp
   bench/reference_cloth_loop.cpp
   bench/pareto.cpp
   bench/problem_run.cpp
   bench/baseline.cpp
+  render/gl_context.cpp
+  render/frame_renderer.cpp
+  render/png.cpp
+  render/camera.cpp
+  render/scene_capture.cpp
+  render/scene_mesh.cpp
+  render/scene_pass.cpp
+  render/inspector_panel.cpp
+  render/snapshot.cpp
+  render/film_strip.cpp
+  render/plot.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/scene_test_source.cpp)
 set_target_properties(tether_runtime_objects PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_include_directories(tether_runtime_objects PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${LUA_INCLUDE_DIRS})
@@ -40,6 +53,13 @@ target_compile_definitions(tether_runtime_objects PRIVATE
   TETHER_LUA_DIR_REL="${TETHER_LUA_DIR_REL}"
   TETHER_PLUGIN_DIR_REL="${TETHER_PLUGIN_DIR_REL}"
   TETHER_SCRIPT_DIR_REL="${TETHER_SCRIPT_DIR_REL}")
+# Pictures (render/): Dear ImGui (a static library, linked into each image
+# once, never into plugins) drawn by its prebuilt OpenGL3 backend into an EGL
+# context with no window; PNG by stb.
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
+target_link_libraries(tether_runtime_objects PUBLIC PkgConfig::IMGUI PkgConfig::STB OpenGL::OpenGL OpenGL::EGL)
 
 add_library(tether_runtime STATIC)
 target_link_libraries(tether_runtime PUBLIC tether_runtime_objects PkgConfig::LUA)
@@ -48,7 +68,7 @@ target_link_libraries(tether_runtime PUBLIC tether_runtime_objects PkgConfig::LU
 set(builtin_plugins verlet xpbd stick pin box_world plane orthogonal limits)
 
 add_executable(tether cli/main.cpp cli/options.cpp bench/bench_command.cpp cli/shard.cpp cli/junit_report.cpp cli/recorder.cpp cli/progress.cpp
-  cli/run_command.cpp cli/test_command.cpp cli/plugins_command.cpp)
+  cli/run_command.cpp cli/run_pictures.cpp cli/test_command.cpp cli/plugins_command.cpp)
 add_executable(Tether::tether ALIAS tether)
 target_link_libraries(tether PRIVATE tether_runtime)
 add_dependencies(tether ${builtin_plugins})

@@ -4,6 +4,7 @@ include(GoogleTest)
 
 add_subdirectory(plugins)
 add_subdirectory(runtime)
+add_subdirectory(render)
 add_subdirectory(benchmarks)
 add_subdirectory(bench)
 

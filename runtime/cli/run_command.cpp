@@ -3,7 +3,9 @@
 #include "cli/options.h"
 #include "cli/progress.h"
 #include "cli/recorder.h"
+#include "cli/run_pictures.h"
 #include "lua/lua_host.h"
+#include "lua/lua_render.h"
 
 #include <chrono>
 #include <cstdio>
@@ -24,6 +26,7 @@ struct RunOptions {
     lua::Args world;
     bool profile = false;
     RecordOptions record;
+    PictureOptions pictures;
 };
 
 struct ProfileRow {
@@ -98,6 +101,7 @@ std::vector<Option> run_options(RunOptions *o) {
          [o](const std::string &, std::string *) { return o->json = true; }},
     };
     for (Option &r : record_options(&o->record)) options.push_back(std::move(r));
+    for (Option &p : picture_options(&o->pictures)) options.push_back(std::move(p));
     return options;
 }
 
@@ -165,7 +169,8 @@ void print_summary(const RunOptions &o, const Stats &s, const std::vector<std::s
 int run_command(const Arguments &args) {
     RunOptions o;
     std::string error;
-    if (!parse(args, &o, &error)) {
+    RunPictures pictures;
+    if (!parse(args, &o, &error) || !pictures.start(o.pictures, o.steps, &error)) {
         std::cerr << "tether run: " << error << "\n";
         return 2;
     }
@@ -185,22 +190,37 @@ int run_command(const Arguments &args) {
         std::cerr << "tether run: " << error << "\n";
         return 2;
     }
-    const auto start = std::chrono::steady_clock::now();
+    // Only stepping is timed, not recording or the film frames taken between.
+    std::chrono::duration<double, std::milli> elapsed{0};
     long long taken = 0;
+    bool running = true;
+    pictures.stopped(*world, 0);
     {
         Progress progress(o.steps);
-        while (taken < o.steps && world->step()) {
-            ++taken;
-            if (recorder.active()) recorder.stepped(*world);
-            progress.update(taken);
+        while (running && taken < o.steps) {
+            const long long n = pictures.steps_to_next_stop(taken);
+            for (long long i = 0; i < n; ++i) {
+                const auto start = std::chrono::steady_clock::now();
+                running = world->step();
+                elapsed += std::chrono::steady_clock::now() - start;
+                if (!running) break;  // the watchdog stopped it
+                ++taken;
+                if (recorder.active()) recorder.stepped(*world);
+                progress.update(taken);
+            }
+            pictures.stopped(*world, taken);
         }
     }
-    const std::chrono::duration<double, std::milli> elapsed = std::chrono::steady_clock::now() - start;
     if (recorder.active() && !recorder.close(*world, &error)) {
         std::cerr << "tether run: " << error << "\n";
         return 1;
     }
     const double ms_per_step = taken ? elapsed.count() / double(taken) : 0;
+    const std::optional<double> shown = o.pictures.timing ? std::optional(ms_per_step) : std::nullopt;
+    if (!pictures.finish(*world, {o.scene, catalog.loaded(), shown}, lua::scene_camera(host.state()), &error)) {
+        std::cerr << "tether run: " << error << "\n";
+        return 1;
+    }
 
     const Stats s = world->stats();
     const std::vector<ProfileRow> profile = profile_rows(*world, catalog);

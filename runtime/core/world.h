@@ -119,6 +119,10 @@ public:
     // FNV-1a over the bits of every position and previous position: equal
     // hashes mean bit-identical states.
     uint64_t state_hash() const;
+    // Shows the world without changing it (world_draw.cpp): each constraint
+    // kind's draw(), or lines between its items' particles; each collider
+    // kind's draw(); each contact as a dot and its penetration vector.
+    void draw(const tether_draw &out);
 
 private:
     static const tether_host host_calls_;

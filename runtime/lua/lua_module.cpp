@@ -2,6 +2,7 @@
 
 #include "layout/layout.h"
 #include "lua/lua_handles.h"
+#include "lua/lua_render.h"
 
 #include <filesystem>
 #include <new>
@@ -123,6 +124,7 @@ extern "C" int luaopen_tether(lua_State *L) {
     lua_setfield(L, -2, "args");
     lua_pushstring(L, TETHER_VERSION);
     lua_setfield(L, -2, "version");
+    register_render(L);  // tether.snapshot, tether.camera
     lua_pushvalue(L, -1);
     lua_setglobal(L, "tether");
     return 1;
