@@ -40,6 +40,7 @@ target_include_directories(tether_plugin_api INTERFACE
 include(cmake/TetherPlugin.cmake)
 include(cmake/TetherSceneTests.cmake)
 
+add_subdirectory(shapes)
 add_subdirectory(runtime)
 add_subdirectory(plugins)
 

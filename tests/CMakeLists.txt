@@ -2,6 +2,7 @@ find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 include(GoogleTest)
 
+add_subdirectory(shapes)
 add_subdirectory(plugins)
 add_subdirectory(runtime)
 add_subdirectory(benchmarks)

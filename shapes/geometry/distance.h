@@ -1,0 +1,20 @@
+#pragma once
+// Distance between the cores of two hulls (their vertices' convex hulls, radii
+// left out) by GJK, with the closest points. libccd 2.1 has no distance query,
+// and speculative contacts need one: a pair a step's motion apart must be
+// found before it overlaps. Radii are added by the caller, exactly, which is
+// also what keeps spheres, capsules and inflated shapes accurate (libccd's
+// MPR and EPA are not, on curved shapes: see penetration.h).
+#include "geometry/hull.h"
+
+namespace tether::shapes {
+
+struct Distance {
+    bool overlap = false;  // the cores intersect or touch; nothing else is meaningful
+    double distance = 0;
+    Vec3 on_a, on_b;       // closest points of the cores; n = (on_a − on_b)/distance moves a away from b
+};
+
+Distance core_distance(const Hull &a, const Hull &b);
+
+}  // namespace tether::shapes
