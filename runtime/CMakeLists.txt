@@ -19,7 +19,7 @@ target_link_libraries(tether_runtime PUBLIC Tether::plugin_api PkgConfig::LUA ${
 add_executable(tether cli/main.cpp cli/run_command.cpp cli/test_command.cpp cli/plugins_command.cpp)
 target_link_libraries(tether PRIVATE tether_runtime)
 # Plugins are opened at run time, so building `tether` builds them too.
-add_dependencies(tether verlet stick pin box_world plane)
+add_dependencies(tether verlet stick pin box_world plane ccd_world)
 install(TARGETS tether RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # The scene library sits at the same place relative to the executable in the

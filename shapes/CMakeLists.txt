@@ -10,4 +10,6 @@ add_library(tether_shapes STATIC
   geometry/bvh.cpp
   geometry/obj_mesh.cpp)
 target_include_directories(tether_shapes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# Linked into plugins, which export only their entry points.
+set_target_properties(tether_shapes PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_link_libraries(tether_shapes PUBLIC Eigen3::Eigen PRIVATE ccd)

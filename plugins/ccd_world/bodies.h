@@ -1,0 +1,54 @@
+#pragma once
+// What prepare() derives from the hull_vertex items: bodies (the vertices
+// grouped by body number, each vertex's particles merged and its zero weights
+// dropped), split into the static world (every particle immovable: vertices
+// placed once, indexed by a bounding-volume tree) and moving bodies (placed
+// afresh every step), plus the scratch space detect() works in, sized here so
+// that a step allocates nothing.
+#include "hull_vertex.h"
+
+#include "geometry/bvh.h"
+#include "geometry/manifold.h"
+#include "geometry/penetration.h"
+#include "geometry/sweep_and_prune.h"
+
+#include <vector>
+
+namespace ccd_world {
+
+using tether::shapes::Aabb;
+using tether::shapes::Vec3;
+
+struct Vertex {
+    uint32_t count;  // particles, 1..4, all different, weights non-zero
+    uint32_t particle[4];
+    float weight[4];
+};
+
+struct Body {
+    uint32_t first, count;                    // its vertices: State::vertices[first .. first + count)
+    uint32_t particles_first, particles_count;  // its particles, sorted: State::body_particles[...]
+    double radius;
+    float friction_static, friction_kinetic;
+    uint32_t family;
+    tether::shapes::Method method;
+};
+
+struct State {
+    std::vector<Vertex> vertices;
+    std::vector<Body> bodies;
+    std::vector<uint32_t> body_particles;
+    std::vector<uint32_t> moving, fixed;  // body indices, in body-number order
+    std::vector<Vec3> placed;             // every vertex's position: static ones set here, moving ones per step
+    tether::shapes::Bvh world;            // over fixed[], by their bounds
+    // detect()'s scratch, one entry per moving body (boxes, margins) or vertex (positions now).
+    std::vector<Aabb> moving_boxes;
+    std::vector<double> margins;
+    std::vector<Vec3> now;
+    tether::shapes::SweepAndPrune pairs;
+    tether::shapes::ManifoldBuilder manifold;
+};
+
+State *prepare_bodies(const tether_particles &p, const HullVertex *items, uint32_t count);
+
+}  // namespace ccd_world

@@ -1,0 +1,160 @@
+#include "detect.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ccd_world {
+
+namespace {
+
+using tether::shapes::ContactPoint;
+using tether::shapes::FeaturePoint;
+using tether::shapes::Hull;
+using tether::shapes::Manifold;
+
+// Vertices within this fraction of a hull's size of its extreme plane (plus
+// the step's margin) count as its touching feature: a face a little off level
+// still touches at every corner, each at its own depth.
+constexpr double kBand = 0.01;
+// Pairs this fraction of their size apart are reported even when still: so
+// that a body at rest in zero gravity keeps its contacts.
+constexpr double kSlop = 1e-3;
+// Below this a weight (of a blend of blends) carries nothing.
+constexpr float kNoWeight = 1e-7f;
+
+Vec3 start_of_step(const tether_particles &p, const Vertex &v) {
+    Vec3 x = Vec3::Zero();
+    for (uint32_t k = 0; k < v.count; ++k) x += double(v.weight[k]) * Vec3(p.px[v.particle[k]], p.py[v.particle[k]], p.pz[v.particle[k]]);
+    return x;
+}
+
+Vec3 current(const tether_particles &p, const Vertex &v) {
+    Vec3 x = Vec3::Zero();
+    for (uint32_t k = 0; k < v.count; ++k) x += double(v.weight[k]) * Vec3(p.x[v.particle[k]], p.y[v.particle[k]], p.z[v.particle[k]]);
+    return x;
+}
+
+// Moving bodies are tested where they were when the step began, grown by how
+// far their vertices moved since: a pair that may meet within the step gets
+// its contact before it overlaps (a speculative contact), which is what stops
+// fast bodies tunnelling through thin pieces.
+void place_moving(const tether_particles &p, State &s) {
+    for (size_t m = 0; m < s.moving.size(); ++m) {
+        const Body &b = s.bodies[s.moving[m]];
+        Aabb box;
+        double motion = 0;
+        for (uint32_t v = b.first; v < b.first + b.count; ++v) {
+            s.placed[v] = start_of_step(p, s.vertices[v]);
+            s.now[v] = current(p, s.vertices[v]);
+            motion = std::max(motion, (s.now[v] - s.placed[v]).norm());
+            box.grow(s.placed[v]);
+        }
+        s.margins[m] = motion + kSlop * box.size();
+        s.moving_boxes[m] = box.inflated(b.radius + s.margins[m]);
+    }
+}
+
+bool share_a_particle(const State &s, const Body &a, const Body &b) {
+    const uint32_t *i = &s.body_particles[a.particles_first], *ie = i + a.particles_count;
+    const uint32_t *j = &s.body_particles[b.particles_first], *je = j + b.particles_count;
+    while (i < ie && j < je) {
+        if (*i == *j) return true;
+        *i < *j ? ++i : ++j;
+    }
+    return false;
+}
+
+// A contact's particles and weights, at most 3 vertices × 4 particles a side.
+struct Blend {
+    uint32_t count = 0;
+    uint32_t particle[24];
+    float weight[24];
+    bool side_b[24];
+
+    void add(const State &s, const Body &body, const FeaturePoint &f, float sign, bool b) {
+        for (uint32_t k = 0; k < f.count; ++k) {
+            const Vertex &v = s.vertices[body.first + f.vertex[k]];
+            for (uint32_t j = 0; j < v.count; ++j) {
+                const float w = sign * float(f.weight[k]) * v.weight[j];
+                uint32_t slot = 0;
+                while (slot < count && particle[slot] != v.particle[j]) ++slot;
+                if (slot == count) particle[count] = v.particle[j], weight[count] = 0, side_b[count++] = b;
+                weight[slot] += w;
+            }
+        }
+    }
+};
+
+// C = n·(Σ_a cᵢxᵢ − Σ_b cⱼxⱼ) − (r_a + r_b) ≥ 0 as a tether_contact: immovable
+// particles cannot move, so their part is folded into the target; the rest
+// are the contact's particles (at most TETHER_CONTACT_MAX: a blend over more
+// keeps its largest weights, each side rescaled to its sum).
+void emit(const tether_particles &p, const State &s, const Body &a, const Body &b, const Vec3 &n,
+          const ContactPoint &point, const tether_contacts &out) {
+    Blend blend;
+    blend.add(s, a, point.a, 1.0f, false);
+    blend.add(s, b, point.b, -1.0f, true);
+    tether_contact c{};
+    double target = a.radius + b.radius;
+    uint32_t order[24], movable = 0;
+    for (uint32_t k = 0; k < blend.count; ++k) {
+        const uint32_t i = blend.particle[k];
+        if (p.inv_mass[i] == 0) target -= double(blend.weight[k]) * (n.x() * p.x[i] + n.y() * p.y[i] + n.z() * p.z[i]);
+        else if (std::abs(blend.weight[k]) > kNoWeight) order[movable++] = k;
+    }
+    if (movable == 0) return;
+    float rescale[2] = {1, 1};
+    if (movable > TETHER_CONTACT_MAX) {
+        float all[2] = {0, 0}, kept[2] = {0, 0};
+        for (uint32_t k = 0; k < movable; ++k) all[blend.side_b[order[k]]] += blend.weight[order[k]];
+        std::stable_sort(order, order + movable, [&](uint32_t i, uint32_t j) {
+            return std::abs(blend.weight[i]) > std::abs(blend.weight[j]);
+        });
+        movable = TETHER_CONTACT_MAX;
+        for (uint32_t k = 0; k < movable; ++k) kept[blend.side_b[order[k]]] += blend.weight[order[k]];
+        for (int side = 0; side < 2; ++side) rescale[side] = kept[side] != 0 ? all[side] / kept[side] : 1.0f;
+    }
+    c.count = movable;
+    for (uint32_t k = 0; k < movable; ++k) {
+        c.particle[k] = blend.particle[order[k]];
+        c.weight[k] = blend.weight[order[k]] * rescale[blend.side_b[order[k]]];
+    }
+    c.normal[0] = float(n.x()), c.normal[1] = float(n.y()), c.normal[2] = float(n.z());
+    c.target = float(target);
+    c.friction_static = std::sqrt(a.friction_static * b.friction_static);
+    c.friction_kinetic = std::sqrt(a.friction_kinetic * b.friction_kinetic);
+    out.emit(out.host, &c);
+}
+
+void collide(const tether_particles &p, State &s, const Body &a, const Body &b, double margin,
+             const tether_contacts &out) {
+    const Hull ha(std::span<const Vec3>(&s.placed[a.first], a.count), a.radius);
+    const Hull hb(std::span<const Vec3>(&s.placed[b.first], b.count), b.radius);
+    const auto method = a.method == tether::shapes::Method::gjk_epa ? a.method : b.method;
+    const auto sep = tether::shapes::separation(ha, hb, margin, method);
+    if (!sep) return;
+    Manifold m;
+    const double band_a = margin + kBand * ha.bounds().size(), band_b = margin + kBand * hb.bounds().size();
+    s.manifold.build(ha, hb, sep->normal, band_a, band_b, &m);
+    for (uint32_t k = 0; k < m.count; ++k) emit(p, s, a, b, m.normal, m.point[k], out);
+}
+
+}  // namespace
+
+void detect(const tether_particles &p, State &s, const tether_contacts &out) {
+    place_moving(p, s);
+    for (size_t m = 0; m < s.moving.size(); ++m) {
+        const Body &a = s.bodies[s.moving[m]];
+        s.world.query(s.moving_boxes[m], [&](uint32_t k) {
+            const Body &b = s.bodies[s.fixed[k]];
+            if (!share_a_particle(s, a, b)) collide(p, s, a, b, s.margins[m], out);
+        });
+    }
+    s.pairs.pairs(s.moving_boxes, [&](uint32_t i, uint32_t j) {
+        const Body &a = s.bodies[s.moving[i]], &b = s.bodies[s.moving[j]];
+        if (a.family != 0 && a.family == b.family) return;
+        if (!share_a_particle(s, a, b)) collide(p, s, a, b, s.margins[i] + s.margins[j], out);
+    });
+}
+
+}  // namespace ccd_world
