@@ -11,10 +11,11 @@ add_library(tether_runtime STATIC
   lua/lua_schema.cpp
   lua/lua_world.cpp
   lua/lua_host.cpp
+  lua/lua_obj.cpp
   bench/reference_cloth_loop.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/scene_test_source.cpp)
 target_include_directories(tether_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(tether_runtime PUBLIC Tether::plugin_api PkgConfig::LUA ${CMAKE_DL_LIBS})
+target_link_libraries(tether_runtime PUBLIC Tether::plugin_api PkgConfig::LUA ${CMAKE_DL_LIBS} PRIVATE tether_shapes)
 
 add_executable(tether cli/main.cpp cli/run_command.cpp cli/test_command.cpp cli/plugins_command.cpp)
 target_link_libraries(tether PRIVATE tether_runtime)

@@ -1,6 +1,7 @@
 #include "lua/lua_host.h"
 
 #include "lua/lua_handles.h"
+#include "lua/lua_obj.h"
 
 #include <cstring>
 #include <filesystem>
@@ -86,6 +87,8 @@ LuaHost::LuaHost(PluginCatalog &catalog, const Args &args) : L_(luaL_newstate())
     lua_setfield(L_, -2, "world");
     lua_pushcfunction(L_, tether_load);
     lua_setfield(L_, -2, "load");
+    lua_pushcfunction(L_, load_obj);
+    lua_setfield(L_, -2, "load_obj");
     push_args(L_, args);
     lua_setfield(L_, -2, "args");
     lua_pushstring(L_, "0.1.0");
