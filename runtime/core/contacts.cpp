@@ -8,6 +8,7 @@ namespace tether {
 void Contacts::emit(void *self, const tether_contact *c) {
     if (c->count == 0 || c->count > TETHER_CONTACT_MAX) return;
     static_cast<Contacts *>(self)->list_.push_back(*c);
+    static_cast<Contacts *>(self)->pushed_.push_back(0);
 }
 
 static float contact_value(const tether_contact &c, const tether_particles &p) {
@@ -19,14 +20,19 @@ static float contact_value(const tether_contact &c, const tether_particles &p) {
     return s;
 }
 
-void Contacts::project(tether_particles &p) const {
-    for (const tether_contact &c : list_) {
+void Contacts::project(tether_particles &p) {
+    for (size_t n = 0; n < list_.size(); ++n) {
+        const tether_contact &c = list_[n];
         const float violation = contact_value(c, p);
-        if (violation >= 0) continue;
         float denom = 0;
         for (uint32_t k = 0; k < c.count; ++k) denom += p.inv_mass[c.particle[k]] * c.weight[k] * c.weight[k];
         if (!(denom > 0)) continue;
-        const float lambda = -violation / denom;
+        const float depth = violation < 0 ? -violation : 0;
+        // A contact that has pushed in an earlier pass of this step is still
+        // touching and keeps its friction though it is satisfied now.
+        pushed_[n] += depth;
+        if (pushed_[n] == 0) continue;
+        const float lambda = depth / denom;
 
         // Tangential motion of the contact point since the step began.
         float d[3] = {0, 0, 0};
@@ -39,10 +45,12 @@ void Contacts::project(tether_particles &p) const {
         const float dn = d[0] * c.normal[0] + d[1] * c.normal[1] + d[2] * c.normal[2];
         float t[3] = {d[0] - dn * c.normal[0], d[1] - dn * c.normal[1], d[2] - dn * c.normal[2]};
         const float tlen = std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
-        const float depth = -violation;
+        // Static: no sliding while it is within μs × the step's normal push;
+        // kinetic: this pass removes at most μk × this pass's push, so a step
+        // removes μk × its whole push, as Coulomb's law has it.
         float keep = 1;  // fraction of the tangential motion that survives
         if (tlen > 0 && (c.friction_static > 0 || c.friction_kinetic > 0))
-            keep = tlen < c.friction_static * depth ? 0 : std::max(0.f, 1 - c.friction_kinetic * depth / tlen);
+            keep = tlen <= c.friction_static * pushed_[n] ? 0 : std::max(0.f, 1 - c.friction_kinetic * depth / tlen);
         const float fl = (1 - keep) / denom;
 
         for (uint32_t k = 0; k < c.count; ++k) {
