@@ -43,12 +43,8 @@ std::optional<Penetration> penetrate(const Hull &a, const Hull &b, Method method
     ccd_vec3_t dir{}, pos{};
     const int r = method == Method::mpr ? ccdMPRPenetration(&a, &b, &ccd, &depth, &dir, &pos)
                                         : ccdGJKPenetration(&a, &b, &ccd, &depth, &dir, &pos);
-    if (r != 0 || !std::isfinite(depth)) return std::nullopt;
-    Vec3 n = -Vec3(dir.v[0], dir.v[1], dir.v[2]);
-    if (!n.allFinite() || !(n.norm() > 0.5)) {
-        n = a.center - b.center;
-        if (!(n.norm() > 0)) n = Vec3::UnitZ();
-    }
+    const Vec3 n = -Vec3(dir.v[0], dir.v[1], dir.v[2]);
+    if (r != 0 || !std::isfinite(depth) || !n.allFinite() || !(n.norm() > 0.5)) return std::nullopt;
     return Penetration{n.normalized(), depth};
 }
 
@@ -91,12 +87,14 @@ std::optional<Separation> separation(const Hull &a, const Hull &b, double margin
     // libccd's normal for the cores, either side of a flat core's plane (where
     // the cores' Minkowski difference is flat, libccd finds no volume or a
     // wrong direction: a point or a stick in a triangle's plane), the line
-    // between the centres; and, when libccd saw nothing (cores that only
-    // touch), libccd's normal for the cores grown by the margin.
+    // between the centres; and, when the cores only touch (libccd then finds
+    // nothing, or depth 0 in any direction), libccd's normal for the cores
+    // grown by the margin.
     const double scale = std::max(a.bounds().size(), b.bounds().size());
     Vec3 candidates[6];
     int n = 0;
-    if (const auto pen = penetrate(Hull(a.vertices, 0), Hull(b.vertices, 0), method)) candidates[n++] = pen->normal;
+    const auto pen = penetrate(Hull(a.vertices, 0), Hull(b.vertices, 0), method);
+    if (pen && pen->depth > 1e-9 * scale) candidates[n++] = pen->normal;
     else if (const auto grown = penetrate(Hull(a.vertices, a.radius + std::max(margin, 1e-6 * scale)), b, method))
         candidates[n++] = grown->normal;
     for (const Hull *h : {&a, &b})

@@ -27,8 +27,8 @@ struct Penetration {
 };
 
 // libccd's answer for the hulls as given (radii in the supports). Nothing when
-// they do not overlap. Never NaN: a direction libccd leaves undefined
-// (touching, coincident shapes) is replaced by the line between the centres.
+// they do not overlap, or when libccd leaves the direction undefined
+// (touching shapes), so never NaN.
 std::optional<Penetration> penetrate(const Hull &a, const Hull &b, Method method);
 
 // The seed's penetration points along a normal n that moves a out of b:

@@ -198,6 +198,21 @@ TEST_P(Separate, StickLyingInATrianglesPlane) {
     EXPECT_NEAR(s->separation, -0.02, 1e-12);
 }
 
+// A tetrahedron standing on a box with a vertex exactly on its top face: the
+// cores touch, libccd gives depth 0 with no direction (MPR) or an arbitrary
+// one (EPA); the answer is the face's normal, gap 0. (A resting body's start
+// of step, every step.)
+TEST_P(Separate, VertexExactlyOnAFace) {
+    const double s = 0.3 / std::sqrt(8.0);
+    const std::vector<Vec3> tetra = {{0.5 + s, 2 * s, 0.05 + s}, {0.5 + s, 0, 0.05 - s}, {0.5 - s, 2 * s, 0.05 - s}, {0.5 - s, 0, 0.05 + s}};
+    const auto box = box_corners({0, -0.5, 0}, {4, 0.5, 4});
+    const auto sep = separation(Hull(tetra, 0), Hull(box, 0), 0.003, GetParam());
+    ASSERT_TRUE(sep.has_value());
+    expect_unit_and_finite(sep->normal, sep->separation);
+    EXPECT_GT(sep->normal.y(), 1 - 1e-9);
+    EXPECT_NEAR(sep->separation, 0, 2e-6);  // EPA on the grown shape: 1e-6
+}
+
 // Overlapping polytope cores: libccd's depth, with the radii added.
 TEST_P(Separate, RoundedBoxesOverlappingAddTheirRadii) {
     const auto ca = box_corners({0, 0, 0}, {1, 1, 1}), cb = box_corners({1.8, 0.1, 0}, {1, 1, 1});
