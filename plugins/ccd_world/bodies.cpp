@@ -73,10 +73,14 @@ State *prepare_bodies(const tether_particles &p, const HullVertex *items, uint32
         for (uint32_t v = b.first; v < b.first + b.count; ++v) box.grow(s->placed[v] = position(p, s->vertices[v]));
         boxes.push_back(box.inflated(b.radius));
     }
+    s->swept.resize(2 * s->vertices.size());
+    for (uint32_t body : s->fixed) {
+        const Body &b = s->bodies[body];
+        for (uint32_t k = 0; k < b.count; ++k) s->swept[2 * b.first + k] = s->swept[2 * b.first + b.count + k] = s->placed[b.first + k];
+    }
     s->world.build(boxes);
     s->moving_boxes.resize(s->moving.size());
     s->margins.resize(s->moving.size());
-    s->now.resize(s->vertices.size());
     s->pairs.reserve(s->moving.size());
     s->manifold.reserve(largest);
     return s;

@@ -41,10 +41,12 @@ struct State {
     std::vector<uint32_t> moving, fixed;  // body indices, in body-number order
     std::vector<Vec3> placed;             // every vertex's position: static ones set here, moving ones per step
     tether::shapes::Bvh world;            // over fixed[], by their bounds
-    // detect()'s scratch, one entry per moving body (boxes, margins) or vertex (positions now).
+    // detect()'s scratch: per moving body its box and margin; per body its
+    // vertices where the step began then where they are now (the cloud
+    // whose hull the body sweeps), swept[2·first ..], static ones both placed.
     std::vector<Aabb> moving_boxes;
     std::vector<double> margins;
-    std::vector<Vec3> now;
+    std::vector<Vec3> swept;
     tether::shapes::SweepAndPrune pairs;
     tether::shapes::ManifoldBuilder manifold;
 };

@@ -1,6 +1,9 @@
 #include "detect.h"
 
+#include "geometry/distance.h"
+
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace ccd_world {
@@ -12,13 +15,19 @@ using tether::shapes::FeaturePoint;
 using tether::shapes::Hull;
 using tether::shapes::Manifold;
 
-// Vertices within this fraction of a hull's size of its extreme plane (plus
-// the step's margin) count as its touching feature: a face a little off level
-// still touches at every corner, each at its own depth.
-constexpr double kBand = 0.01;
+// Vertices within this fraction of a hull's size of its extreme plane count
+// as its touching feature: a face a hair off level still touches at every
+// corner, each at its own depth. Only near-ties: a contact point between the
+// feature's vertices is interpolated, so a wider band would hold a point
+// inside the body to the surface and let its lowest vertex sink by the band.
+constexpr double kBand = 1e-3;
 // Pairs this fraction of their size apart are reported even when still: so
 // that a body at rest in zero gravity keeps its contacts.
 constexpr double kSlop = 1e-3;
+// Pairs nearer than this fraction of the moving body's size keep their
+// contacts whether or not its motion would reach the other: the relaxation
+// (other contacts, the body's own sticks) may push it there within the step.
+constexpr double kNear = 0.05;
 // Below this a weight (of a blend of blends) carries nothing.
 constexpr float kNoWeight = 1e-7f;
 
@@ -43,10 +52,11 @@ void place_moving(const tether_particles &p, State &s) {
         const Body &b = s.bodies[s.moving[m]];
         Aabb box;
         double motion = 0;
-        for (uint32_t v = b.first; v < b.first + b.count; ++v) {
-            s.placed[v] = start_of_step(p, s.vertices[v]);
-            s.now[v] = current(p, s.vertices[v]);
-            motion = std::max(motion, (s.now[v] - s.placed[v]).norm());
+        for (uint32_t k = 0; k < b.count; ++k) {
+            const uint32_t v = b.first + k;
+            s.swept[2 * b.first + k] = s.placed[v] = start_of_step(p, s.vertices[v]);
+            const Vec3 &now = s.swept[2 * b.first + b.count + k] = current(p, s.vertices[v]);
+            motion = std::max(motion, (now - s.placed[v]).norm());
             box.grow(s.placed[v]);
         }
         s.margins[m] = motion + kSlop * box.size();
@@ -126,17 +136,76 @@ void emit(const tether_particles &p, const State &s, const Body &a, const Body &
     out.emit(out.host, &c);
 }
 
+// Whether hulls that begin the step `gap` apart may meet in it: they are
+// near (see kNear), or their swept hulls (each its vertices then and now)
+// touch. Otherwise a contact from where they began would be a plane that the
+// motion may cross beside b: a body dropping fast past a triangle's edge onto
+// its neighbour would be thrown off by the edge's tilted normal.
+bool may_meet(double gap, double size, std::span<const Vec3> a, double ra, std::span<const Vec3> b, double rb) {
+    if (gap <= kNear * size) return true;
+    const tether::shapes::Distance d = tether::shapes::core_distance(Hull(a, ra), Hull(b, rb));
+    return d.overlap || d.distance <= ra + rb;
+}
+
+// The vertices of body x as it began the step and as it is now, for
+// may_meet(): all of them, or vertex k alone.
+std::span<const Vec3> swept(const State &s, const Body &x) { return {&s.swept[2 * x.first], 2 * x.count}; }
+std::array<Vec3, 2> swept_vertex(const State &s, const Body &x, uint32_t k) {
+    return {s.swept[2 * x.first + k], s.swept[2 * x.first + x.count + k]};
+}
+
+// How a's vertices from `first` (count of them) moved this step relative to
+// b's: where a ties between two ways out of b, it leaves the way it came.
+Vec3 approach(const State &s, const Body &a, uint32_t first, uint32_t count, const Body &b) {
+    Vec3 m = Vec3::Zero();
+    for (uint32_t k = first; k < first + count; ++k) m += s.swept[2 * a.first + a.count + k] - s.swept[2 * a.first + k];
+    m /= double(count);
+    for (uint32_t k = 0; k < b.count; ++k) m -= (s.swept[2 * b.first + b.count + k] - s.swept[2 * b.first + k]) / double(b.count);
+    return m;
+}
+
+// Contacts of hull ha (a's vertices from `first` on) with hull hb (b's);
+// returns the manifold it emitted (empty when they are out of reach).
+Manifold collide_hulls(const tether_particles &p, State &s, const Body &a, const Body &b, const Hull &ha,
+                       uint32_t first, const Hull &hb, double margin, const tether_contacts &out) {
+    Manifold m;
+    const auto method = a.method == tether::shapes::Method::gjk_epa ? a.method : b.method;
+    const Vec3 back = -approach(s, a, first, uint32_t(ha.vertices.size()), b);
+    const auto sep = tether::shapes::separation(ha, hb, margin, method, back);
+    if (!sep) return m;
+    s.manifold.build(ha, hb, sep->normal, kBand * ha.bounds().size(), kBand * hb.bounds().size(), &m);
+    for (uint32_t k = 0; k < m.count; ++k) {
+        for (uint32_t j = 0; j < m.point[k].a.count; ++j) m.point[k].a.vertex[j] += first;
+        emit(p, s, a, b, m.normal, m.point[k], out);
+    }
+    return m;
+}
+
 void collide(const tether_particles &p, State &s, const Body &a, const Body &b, double margin,
              const tether_contacts &out) {
     const Hull ha(std::span<const Vec3>(&s.placed[a.first], a.count), a.radius);
     const Hull hb(std::span<const Vec3>(&s.placed[b.first], b.count), b.radius);
-    const auto method = a.method == tether::shapes::Method::gjk_epa ? a.method : b.method;
-    const auto sep = tether::shapes::separation(ha, hb, margin, method);
-    if (!sep) return;
-    Manifold m;
-    const double band_a = margin + kBand * ha.bounds().size(), band_b = margin + kBand * hb.bounds().size();
-    s.manifold.build(ha, hb, sep->normal, band_a, band_b, &m);
-    for (uint32_t k = 0; k < m.count; ++k) emit(p, s, a, b, m.normal, m.point[k], out);
+    const double size = ha.bounds().size();
+    const double gap = tether::shapes::core_distance(ha, hb).distance - a.radius - b.radius;
+    if (!may_meet(gap, size, swept(s, a), a.radius, swept(s, b), b.radius)) return;
+    const Manifold m = collide_hulls(p, s, a, b, ha, 0, hb, margin, out);
+    if (a.count == 1) return;
+    // The contact points hold a's touching feature; a may turn about them
+    // within the step and swing another vertex into b (a tetra-body landing on
+    // an edge, a cloth's corner whipping round a sphere). So every other
+    // vertex clear of b that can reach it gets a contact of its own. (One
+    // already touching is the feature's business: a lone vertex a rounding
+    // error behind a flat triangle would take "behind" for outside.)
+    for (uint32_t k = 0; k < a.count; ++k) {
+        bool held = false;
+        for (uint32_t j = 0; j < m.count; ++j) held |= m.point[j].a.count == 1 && m.point[j].a.vertex[0] == k;
+        if (held) continue;
+        const Hull vertex(std::span<const Vec3>(&s.placed[a.first + k], 1), a.radius);
+        const double vertex_gap = tether::shapes::core_distance(vertex, hb).distance - a.radius - b.radius;
+        const std::array<Vec3, 2> path = swept_vertex(s, a, k);
+        if (vertex_gap <= 0 || !may_meet(vertex_gap, size, path, a.radius, swept(s, b), b.radius)) continue;
+        collide_hulls(p, s, a, b, vertex, k, hb, margin, out);
+    }
 }
 
 }  // namespace

@@ -100,8 +100,8 @@ struct Simplex {
     }
 };
 
-Vertex support(const Hull &a, const Hull &b, const Vec3 &d) {
-    const Vec3 &pa = a.vertices[a.support_vertex(d)], &pb = b.vertices[b.support_vertex(-d)];
+Vertex support(const Hull &a, const Hull &b, const Vec3 &shift, const Vec3 &d) {
+    const Vec3 pa = a.vertices[a.support_vertex(d)] + shift, &pb = b.vertices[b.support_vertex(-d)];
     return {pa - pb, pa, pb};
 }
 
@@ -111,16 +111,16 @@ constexpr int kMaxIterations = 64;
 
 }  // namespace
 
-Distance core_distance(const Hull &a, const Hull &b) {
+Distance core_distance(const Hull &a, const Hull &b, const Vec3 &shift) {
     Distance out;
     // Distances below this fraction of the shapes' size are rounding noise:
     // such cores touch, and their normal is not defined by the distance.
     const double scale = std::max(a.bounds().size(), b.bounds().size());
     const double tiny = 1e-12 * scale;
     Simplex s;
-    Vec3 d = a.center - b.center;
+    Vec3 d = a.center + shift - b.center;
     if (!(d.squaredNorm() > 0)) d = Vec3::UnitX();
-    s.v[0] = support(a, b, d);
+    s.v[0] = support(a, b, shift, d);
     s.weight[0] = 1;
     s.n = 1;
     Vec3 v = s.v[0].w;
@@ -130,7 +130,7 @@ Distance core_distance(const Hull &a, const Hull &b) {
             out.overlap = true;
             return out;
         }
-        const Vertex w = support(a, b, -v);
+        const Vertex w = support(a, b, shift, -v);
         // No support point lies nearer the origin than v by more than rounding: v is closest.
         if (v2 - v.dot(w.w) <= 1e-12 * v2) break;
         bool repeated = false;

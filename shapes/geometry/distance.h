@@ -15,6 +15,7 @@ struct Distance {
     Vec3 on_a, on_b;       // closest points of the cores; n = (on_a − on_b)/distance moves a away from b
 };
 
-Distance core_distance(const Hull &a, const Hull &b);
+// `shift` moves a's core before measuring (on_a is then on the moved core).
+Distance core_distance(const Hull &a, const Hull &b, const Vec3 &shift = Vec3::Zero());
 
 }  // namespace tether::shapes

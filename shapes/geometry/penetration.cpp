@@ -75,7 +75,8 @@ Vec3 flat_normal(std::span<const Vec3> v, double eps) {
 
 }  // namespace
 
-std::optional<Separation> separation(const Hull &a, const Hull &b, double margin, Method method) {
+std::optional<Separation> separation(const Hull &a, const Hull &b, double margin, Method method,
+                                     const Vec3 &prefer) {
     const Distance d = core_distance(a, b);
     if (!d.overlap) {
         const double gap = d.distance - a.radius - b.radius;
@@ -83,27 +84,42 @@ std::optional<Separation> separation(const Hull &a, const Hull &b, double margin
         return Separation{(d.on_a - d.on_b) / d.distance, gap};
     }
     // The witness depth along any direction is at least the true depth, so
-    // the shallowest of a few candidates is the best answer among them:
-    // libccd's normal for the cores, either side of a flat core's plane (where
-    // the cores' Minkowski difference is flat, libccd finds no volume or a
-    // wrong direction: a point or a stick in a triangle's plane), the line
-    // between the centres; and, when the cores only touch (libccd then finds
-    // nothing, or depth 0 in any direction), libccd's normal for the cores
-    // grown by the margin.
+    // the shallowest of a few candidates is the best answer among them. First
+    // libccd's normal for the cores, or, when the cores only touch (libccd
+    // then finds nothing, or depth 0 in any direction), for the cores grown by
+    // the margin. Either is only an estimate near a large flat contact (MPR's
+    // is the face its ray from the centres happens to pierce), so a is backed
+    // off along it until the cores are apart and GJK names the features that
+    // touch: their normal is exact for a touching or shallow overlap. Then
+    // either side of a flat core's plane (a point or a stick in a triangle's
+    // plane, where the Minkowski difference has no volume), and the line
+    // between the centres.
     const double scale = std::max(a.bounds().size(), b.bounds().size());
-    Vec3 candidates[6];
+    const double grow = std::max(margin, 1e-6 * scale);
+    Vec3 candidates[7];
     int n = 0;
-    const auto pen = penetrate(Hull(a.vertices, 0), Hull(b.vertices, 0), method);
-    if (pen && pen->depth > 1e-9 * scale) candidates[n++] = pen->normal;
-    else if (const auto grown = penetrate(Hull(a.vertices, a.radius + std::max(margin, 1e-6 * scale)), b, method))
-        candidates[n++] = grown->normal;
+    const auto core = penetrate(Hull(a.vertices, 0), Hull(b.vertices, 0), method);
+    std::optional<Penetration> estimate;
+    if (core && core->depth > 1e-9 * scale) estimate = core;
+    else estimate = penetrate(Hull(a.vertices, a.radius + grow), b, method);
+    if (estimate) {
+        candidates[n++] = estimate->normal;
+        const Vec3 shift = (estimate->depth + grow) * estimate->normal;
+        if (const Distance apart = core_distance(a, b, shift); !apart.overlap)
+            candidates[n++] = (apart.on_a - apart.on_b) / apart.distance;
+    }
     for (const Hull *h : {&a, &b})
         if (const Vec3 f = flat_normal(h->vertices, 1e-9 * scale); f != Vec3::Zero()) candidates[n++] = f, candidates[n++] = -f;
     const Vec3 c = a.center - b.center;
     candidates[n++] = c.norm() > 0 ? Vec3(c.normalized()) : Vec3::UnitZ();
+    // Shallower by more than rounding wins; as shallow, more along `prefer`.
+    const double tie = 1e-12 * scale;
     Separation best{candidates[0], -witness(a, b, candidates[0]).depth};
-    for (int k = 1; k < n; ++k)
-        if (const double s = -witness(a, b, candidates[k]).depth; s > best.separation) best = {candidates[k], s};
+    for (int k = 1; k < n; ++k) {
+        const double s = -witness(a, b, candidates[k]).depth;
+        if (s > best.separation + tie || (s >= best.separation - tie && candidates[k].dot(prefer) > best.normal.dot(prefer)))
+            best = {candidates[k], s};
+    }
     return best;
 }
 

@@ -50,7 +50,10 @@ struct Separation {
 // apart this is exact (GJK); when they overlap, the depth is libccd's (by
 // `method`) and the separation the witness's along its normal; cores that
 // merely touch, or are flat and overlap in a plane, are grown by the margin
-// until libccd sees a volume.
-std::optional<Separation> separation(const Hull &a, const Hull &b, double margin, Method method);
+// until libccd sees a volume. Where two ways out are as shallow (a flat body
+// lying in a triangle's plane), the one most along `prefer` wins: the side a
+// came from.
+std::optional<Separation> separation(const Hull &a, const Hull &b, double margin, Method method,
+                                     const Vec3 &prefer = Vec3::Zero());
 
 }  // namespace tether::shapes

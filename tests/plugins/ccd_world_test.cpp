@@ -201,6 +201,23 @@ TEST(CcdWorld, AFastBodyGetsItsContactBeforePassingThroughAThinPiece) {
     EXPECT_NEAR(p.y[3], 0.05f, 1e-6f);
 }
 
+// A stick falling onto a sphere touches it at one point, about which it could
+// turn its ends in within the step: each end whose path this step (0.3 m
+// down) reaches the sphere gets a contact of its own, weight 1 on itself.
+TEST(CcdWorld, AgainstARoundedPieceEachVertexHasItsOwnContact) {
+    Particles p(3);
+    p.place(0, {0, 0, 0}, 0);  // a sphere of radius 0.5
+    p.place(1, {-0.4f, 0.52f, 0}), p.place(2, {0.4f, 0.55f, 0});
+    p.y[1] -= 0.3f, p.y[2] -= 0.3f;
+    const std::vector<tether_contact> contacts = detect(p, {on(0, 1, 0.5), on(1, 2, 0.01), on(2, 2, 0.01)});
+    bool end[2] = {false, false};
+    for (const tether_contact &c : contacts)
+        if (c.count == 1) end[c.particle[0] - 1] = c.weight[0] == 1.0f;
+    EXPECT_TRUE(end[0]);
+    EXPECT_TRUE(end[1]);
+    EXPECT_GE(contacts.size(), 3u);  // and the point nearest the centre, between them
+}
+
 // Two tetra-bodies overlapping: contacts carry both sides, one summing to 1,
 // the other to −1, at most 8 particles; the host's correction keeps Σ m·x.
 TEST(CcdWorld, BodyBodyContactsCarryBothSidesAndKeepMomentum) {
