@@ -1,7 +1,5 @@
 #include "detect.h"
 
-#include "geometry/distance.h"
-
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -164,16 +162,13 @@ Vec3 approach(const State &s, const Body &a, uint32_t first, uint32_t count, con
     return m;
 }
 
-// Contacts of hull ha (a's vertices from `first` on) with hull hb (b's);
-// returns the manifold it emitted (empty when they are out of reach).
-Manifold collide_hulls(const tether_particles &p, State &s, const Body &a, const Body &b, const Hull &ha,
-                       uint32_t first, const Hull &hb, double margin, const tether_contacts &out) {
+// The contacts of hull ha (a's vertices from `first` on) with hull hb (b's),
+// which touch as `sep` says; returns the manifold it emitted.
+Manifold emit_contacts(const tether_particles &p, State &s, const Body &a, const Body &b, const Hull &ha,
+                       uint32_t first, const Hull &hb, const tether::shapes::Separation &sep,
+                       const tether_contacts &out) {
     Manifold m;
-    const auto method = a.method == tether::shapes::Method::gjk_epa ? a.method : b.method;
-    const Vec3 back = -approach(s, a, first, uint32_t(ha.vertices.size()), b);
-    const auto sep = tether::shapes::separation(ha, hb, margin, method, back);
-    if (!sep) return m;
-    s.manifold.build(ha, hb, sep->normal, kBand * ha.bounds().size(), kBand * hb.bounds().size(), &m);
+    s.manifold.build(ha, hb, sep.normal, kBand * ha.bounds().size(), kBand * hb.bounds().size(), &m);
     for (uint32_t k = 0; k < m.count; ++k) {
         for (uint32_t j = 0; j < m.point[k].a.count; ++j) m.point[k].a.vertex[j] += first;
         emit(p, s, a, b, m.normal, m.point[k], out);
@@ -186,9 +181,10 @@ void collide(const tether_particles &p, State &s, const Body &a, const Body &b, 
     const Hull ha(std::span<const Vec3>(&s.placed[a.first], a.count), a.radius);
     const Hull hb(std::span<const Vec3>(&s.placed[b.first], b.count), b.radius);
     const double size = ha.bounds().size();
-    const double gap = tether::shapes::core_distance(ha, hb).distance - a.radius - b.radius;
-    if (!may_meet(gap, size, swept(s, a), a.radius, swept(s, b), b.radius)) return;
-    const Manifold m = collide_hulls(p, s, a, b, ha, 0, hb, margin, out);
+    const auto method = a.method == tether::shapes::Method::gjk_epa ? a.method : b.method;
+    const auto sep = tether::shapes::separation(ha, hb, margin, method, -approach(s, a, 0, a.count, b));
+    if (!sep || !may_meet(sep->separation, size, swept(s, a), a.radius, swept(s, b), b.radius)) return;
+    const Manifold m = emit_contacts(p, s, a, b, ha, 0, hb, *sep, out);
     if (a.count == 1) return;
     // The contact points hold a's touching feature; a may turn about them
     // within the step and swing another vertex into b (a tetra-body landing on
@@ -196,15 +192,22 @@ void collide(const tether_particles &p, State &s, const Body &a, const Body &b, 
     // vertex clear of b that can reach it gets a contact of its own. (One
     // already touching is the feature's business: a lone vertex a rounding
     // error behind a flat triangle would take "behind" for outside.)
+    // A vertex's distance to b is at least its gap along the pair's normal,
+    // so those that are farther than the margin along it are out of reach.
+    const double b_reach = sep->normal.dot(hb.vertices[hb.support_vertex(sep->normal)]) + a.radius + b.radius;
     for (uint32_t k = 0; k < a.count; ++k) {
         bool held = false;
         for (uint32_t j = 0; j < m.count; ++j) held |= m.point[j].a.count == 1 && m.point[j].a.vertex[0] == k;
-        if (held) continue;
+        if (held || sep->normal.dot(ha.vertices[k]) - b_reach > margin) continue;
         const Hull vertex(std::span<const Vec3>(&s.placed[a.first + k], 1), a.radius);
-        const double vertex_gap = tether::shapes::core_distance(vertex, hb).distance - a.radius - b.radius;
+        const tether::shapes::Distance d = tether::shapes::core_distance(vertex, hb);
+        if (d.overlap) continue;
+        const tether::shapes::Separation apart = tether::shapes::separation_apart(d, vertex, hb);
         const std::array<Vec3, 2> path = swept_vertex(s, a, k);
-        if (vertex_gap <= 0 || !may_meet(vertex_gap, size, path, a.radius, swept(s, b), b.radius)) continue;
-        collide_hulls(p, s, a, b, vertex, k, hb, margin, out);
+        if (apart.separation <= 0 || apart.separation > margin ||
+            !may_meet(apart.separation, size, path, a.radius, swept(s, b), b.radius))
+            continue;
+        emit_contacts(p, s, a, b, vertex, k, hb, apart, out);
     }
 }
 

@@ -1,7 +1,5 @@
 #include "geometry/penetration.h"
 
-#include "geometry/distance.h"
-
 #include <ccd/ccd.h>
 
 #include <algorithm>
@@ -75,13 +73,17 @@ Vec3 flat_normal(std::span<const Vec3> v, double eps) {
 
 }  // namespace
 
+Separation separation_apart(const Distance &d, const Hull &a, const Hull &b) {
+    return {(d.on_a - d.on_b) / d.distance, d.distance - a.radius - b.radius};
+}
+
 std::optional<Separation> separation(const Hull &a, const Hull &b, double margin, Method method,
                                      const Vec3 &prefer) {
     const Distance d = core_distance(a, b);
     if (!d.overlap) {
-        const double gap = d.distance - a.radius - b.radius;
-        if (gap > margin) return std::nullopt;
-        return Separation{(d.on_a - d.on_b) / d.distance, gap};
+        const Separation apart = separation_apart(d, a, b);
+        if (apart.separation > margin) return std::nullopt;
+        return apart;
     }
     // The witness depth along any direction is at least the true depth, so
     // the shallowest of a few candidates is the best answer among them. First

@@ -13,6 +13,7 @@
 // curved shapes EPA is off by up to 1% of the depth and slow (20–70 µs), and
 // both fail for a sphere centred in a triangle's plane — hence libccd sees
 // cores, and the curved part is added here.
+#include "geometry/distance.h"
 #include "geometry/hull.h"
 
 #include <optional>
@@ -45,6 +46,10 @@ struct Separation {
     Vec3 normal;        // unit: moves a away from b
     double separation;  // gap between the hulls along it, radii included; negative when they overlap
 };
+
+// The separation of hulls whose cores GJK found apart (d.overlap false):
+// exact, the normal along the closest points.
+Separation separation_apart(const Distance &d, const Hull &a, const Hull &b);
 
 // Nothing when the hulls are more than `margin` apart. While the cores are
 // apart this is exact (GJK); when they overlap, the depth is libccd's (by

@@ -8,3 +8,13 @@ add_dependencies(stick_kernel_bench stick)
 
 add_test(NAME stick_kernel_bench_smoke COMMAND stick_kernel_bench --benchmark_min_time=0.01)
 set_tests_properties(stick_kernel_bench_smoke PROPERTIES LABELS bench)
+
+# Collision costs (see collision_bench.cpp): the narrow phase per shape pair
+# and method, and a step of the 50-body pile on worlds of 100 and 8192
+# triangles and without colliders.
+add_executable(collision_bench collision_bench.cpp)
+target_link_libraries(collision_bench PRIVATE tether_runtime tether_shapes benchmark::benchmark_main)
+target_compile_definitions(collision_bench PRIVATE TETHER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(collision_bench tether)
+add_test(NAME collision_bench_smoke COMMAND collision_bench --benchmark_min_time=0.01)
+set_tests_properties(collision_bench_smoke PROPERTIES LABELS bench)

@@ -58,35 +58,38 @@ TEST(Contacts, OneCorrectionPutsTheBlendOnItsTargetMassWeighted) {
     EXPECT_NEAR(contacts.max_penetration(view), 0.3, 1e-7);
 }
 
-// A point pushed 1 mm down and 0.4 mm sideways this step: with μs = 0.5 it
-// must not slide, also in a later pass where only the sideways motion comes
-// back (a body's own sticks push its feet so).
-TEST(Contacts, StaticFrictionHoldsWithinMuTimesTheStepsPushInEveryPass) {
+// A point resting on y = 0 (μs = 0.5, μk = 0.4) that this step was pushed
+// 1 mm down and dx sideways, after one pass of projection.
+struct Pushed {
     Particles p;
-    p.add(0, 0, 0, 1);
-    move(p, 0, 0.0004f, -0.001f, 0);
     Contacts contacts;
-    emit(contacts, contact({{0, 1.0f}}, {0, 1, 0}, 0, 0.5f, 0.4f));
-    tether_particles view = p.view();
-    contacts.project(view);
-    EXPECT_NEAR(p.x[0], 0.0f, 1e-9f);
-    EXPECT_NEAR(p.y[0], 0.0f, 1e-9f);
-    p.x[0] += 0.0003f;  // pass 2: sideways only, the contact satisfied
-    contacts.project(view);
-    EXPECT_NEAR(p.x[0], 0.0f, 1e-9f);
+    tether_particles view;
+
+    explicit Pushed(float dx) {
+        p.add(0, 0, 0, 1);
+        move(p, 0, dx, -0.001f, 0);
+        emit(contacts, contact({{0, 1.0f}}, {0, 1, 0}, 0, 0.5f, 0.4f));
+        view = p.view();
+        contacts.project(view);
+    }
+};
+
+// 0.4 mm sideways is within 0.5 × 1 mm: it must not slide, also in a later
+// pass where only sideways motion comes back (a body's sticks push its feet so).
+TEST(Contacts, StaticFrictionHoldsWithinMuTimesTheStepsPushInEveryPass) {
+    Pushed c(0.0004f);
+    EXPECT_NEAR(c.p.x[0], 0.0f, 1e-9f);
+    EXPECT_NEAR(c.p.y[0], 0.0f, 1e-9f);
+    c.p.x[0] += 0.0003f;  // pass 2: sideways only, the contact satisfied
+    c.contacts.project(c.view);
+    EXPECT_NEAR(c.p.x[0], 0.0f, 1e-9f);
 }
 
 // Beyond μs: sliding, slowed by μk times the push.
 TEST(Contacts, KineticFrictionRemovesMuTimesThePush) {
-    Particles p;
-    p.add(0, 0, 0, 1);
-    move(p, 0, 0.004f, -0.001f, 0);
-    Contacts contacts;
-    emit(contacts, contact({{0, 1.0f}}, {0, 1, 0}, 0, 0.5f, 0.4f));
-    tether_particles view = p.view();
-    contacts.project(view);
-    EXPECT_NEAR(p.y[0], 0.0f, 1e-9f);
-    EXPECT_NEAR(p.x[0], 0.004f - 0.4f * 0.001f, 1e-8f);
+    Pushed c(0.004f);
+    EXPECT_NEAR(c.p.y[0], 0.0f, 1e-9f);
+    EXPECT_NEAR(c.p.x[0], 0.004f - 0.4f * 0.001f, 1e-8f);
 }
 
 TEST(Contacts, FrictionlessContactsOnlyPushAlongTheNormal) {

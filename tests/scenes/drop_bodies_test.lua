@@ -4,24 +4,25 @@
 -- every step), and they come to rest where they should.
 local size = 0.3
 
-local function run(into, steps)
+-- 10 s of the scene, checking every step; returns the world and the bodies' particles.
+local function settle(into)
   local w = tether.load("scripts/drop_bodies.lua", { into = into, size = size })
   local deepest = 0
-  for _ = 1, steps do
+  for _ = 1, 600 do
     w:step()
     deepest = math.max(deepest, w:stats().max_penetration)
   end
-  local particles = {}
-  for i = w:count() - 7, w:count() do particles[#particles + 1] = w:particle_at(i) end
-  return w, deepest, particles
-end
-
-test("bowl: both bodies fall in and rest at the bottom, never 1% into the bowl", function()
-  local w, deepest, particles = run("bowl", 600)
   expect(deepest, "deepest contact at any step, m"):lt(0.01 * size)
   local s = w:stats()
   expect(s.has_nan):is_false()
   expect(s.kinetic_energy, "kinetic energy after 10 s, J"):lt(1e-6)
+  local particles = {}
+  for i = w:count() - 7, w:count() do particles[#particles + 1] = w:particle_at(i) end
+  return w, particles
+end
+
+test("bowl: both bodies fall in and rest at the bottom, never 1% into the bowl", function()
+  local w, particles = settle("bowl")
   for _, p in ipairs(particles) do
     local x, y, z = w:pos(p)
     -- Inside the bowl's sphere (radius 1.2 about (0, 1.2, 0)) and near its bottom.
@@ -31,11 +32,7 @@ test("bowl: both bodies fall in and rest at the bottom, never 1% into the bowl",
 end)
 
 test("staircase: both bodies tumble down to the floor, never 1% into a step", function()
-  local w, deepest, particles = run("staircase", 600)
-  expect(deepest, "deepest contact at any step, m"):lt(0.01 * size)
-  local s = w:stats()
-  expect(s.has_nan):is_false()
-  expect(s.kinetic_energy, "kinetic energy after 10 s, J"):lt(1e-6)
+  local w, particles = settle("staircase")
   for _, p in ipairs(particles) do
     local x, y = w:pos(p)
     expect(x, "x: past the last step (2.0)"):gt(2.0)

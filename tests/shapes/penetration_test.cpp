@@ -149,14 +149,19 @@ TEST_P(Separate, SphereBesideATrianglesEdge) {
     expect_separation(Hull(point, 0.1), Hull(kTriangle, 0), GetParam(), Vec3(0, 0.6, -0.8), 0.0, 1e-12);
 }
 
-// Centre in the plane: either face is as near, so either normal is right.
-TEST_P(Separate, SphereCentredInATrianglesPlane) {
-    const std::vector<Vec3> point = {{0.1, 0, 0}};
-    const auto s = separation(Hull(point, 0.1), Hull(kTriangle, 0), 0.0, GetParam());
+// A shape whose core lies in the triangle's plane y = 0: either face is as
+// near, so the normal is ±y, and the overlap is the radius.
+void expect_out_of_the_plane(const Hull &a, Method m, double gap) {
+    const auto s = separation(a, Hull(kTriangle, 0), 0.0, m);
     ASSERT_TRUE(s.has_value());
     expect_unit_and_finite(s->normal, s->separation);
     EXPECT_NEAR(std::abs(s->normal.y()), 1.0, 1e-12);
-    EXPECT_NEAR(s->separation, -0.1, 1e-12);
+    EXPECT_NEAR(s->separation, gap, 1e-12);
+}
+
+TEST_P(Separate, SphereCentredInATrianglesPlane) {
+    const std::vector<Vec3> point = {{0.1, 0, 0}};
+    expect_out_of_the_plane(Hull(point, 0.1), GetParam(), -0.1);
 }
 
 // A bare point exactly on a triangle: cores touch, nothing has volume.
@@ -188,14 +193,10 @@ TEST_P(Separate, SphereOnCoincidentPoints) {
     expect_separation(Hull(point, 0.1), Hull(same, 0), GetParam(), {1, 0, 0}, -0.05, 1e-12);
 }
 
-// A level stick lying in a triangle's plane, across it: out along the plane's normal.
+// A level stick lying in a triangle's plane, across it.
 TEST_P(Separate, StickLyingInATrianglesPlane) {
     const std::vector<Vec3> stick = {{-2, 0, 0.2}, {2, 0, 0.2}};
-    const auto s = separation(Hull(stick, 0.02), Hull(kTriangle, 0), 0.0, GetParam());
-    ASSERT_TRUE(s.has_value());
-    expect_unit_and_finite(s->normal, s->separation);
-    EXPECT_NEAR(std::abs(s->normal.y()), 1.0, 1e-12);
-    EXPECT_NEAR(s->separation, -0.02, 1e-12);
+    expect_out_of_the_plane(Hull(stick, 0.02), GetParam(), -0.02);
 }
 
 // A tetrahedron standing on a box with a vertex exactly on its top face: the
