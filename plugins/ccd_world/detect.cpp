@@ -115,9 +115,10 @@ void emit(const tether_particles &p, const State &s, const Body &a, const Body &
     if (movable > TETHER_CONTACT_MAX) {
         float all[2] = {0, 0}, kept[2] = {0, 0};
         for (uint32_t k = 0; k < movable; ++k) all[blend.side_b[order[k]]] += blend.weight[order[k]];
-        std::stable_sort(order, order + movable, [&](uint32_t i, uint32_t j) {
-            return std::abs(blend.weight[i]) > std::abs(blend.weight[j]);
-        });
+        // Largest weights first; insertion sort, which keeps ties in order and allocates nothing.
+        for (uint32_t k = 1; k < movable; ++k)
+            for (uint32_t j = k; j > 0 && std::abs(blend.weight[order[j]]) > std::abs(blend.weight[order[j - 1]]); --j)
+                std::swap(order[j], order[j - 1]);
         movable = TETHER_CONTACT_MAX;
         for (uint32_t k = 0; k < movable; ++k) kept[blend.side_b[order[k]]] += blend.weight[order[k]];
         for (int side = 0; side < 2; ++side) rescale[side] = kept[side] != 0 ? all[side] / kept[side] : 1.0f;
