@@ -19,16 +19,16 @@ Vertex merged(const HullVertex &item) {
     return v;
 }
 
-Vec3 position(const tether_particles &p, const Vertex &v) {
-    Vec3 x = Vec3::Zero();
+}  // namespace
+
+Vec3 blend(const float *x, const float *y, const float *z, const Vertex &v) {
+    Vec3 at = Vec3::Zero();
     for (uint32_t k = 0; k < v.count; ++k) {
         const uint32_t i = v.particle[k];
-        x += double(v.weight[k]) * Vec3(p.x[i], p.y[i], p.z[i]);
+        at += double(v.weight[k]) * Vec3(x[i], y[i], z[i]);
     }
-    return x;
+    return at;
 }
-
-}  // namespace
 
 State *prepare_bodies(const tether_particles &p, const HullVertex *items, uint32_t count) {
     auto *s = new State;
@@ -70,7 +70,7 @@ State *prepare_bodies(const tether_particles &p, const HullVertex *items, uint32
     for (uint32_t body : s->fixed) {
         const Body &b = s->bodies[body];
         Aabb box;
-        for (uint32_t v = b.first; v < b.first + b.count; ++v) box.grow(s->placed[v] = position(p, s->vertices[v]));
+        for (uint32_t v = b.first; v < b.first + b.count; ++v) box.grow(s->placed[v] = blend(p.x, p.y, p.z, s->vertices[v]));
         boxes.push_back(box.inflated(b.radius));
     }
     s->swept.resize(2 * s->vertices.size());

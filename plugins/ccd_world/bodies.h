@@ -53,4 +53,8 @@ struct State {
 
 State *prepare_bodies(const tether_particles &p, const HullVertex *items, uint32_t count);
 
+// Where vertex v is with its particles at (x, y, z): the current positions,
+// or the previous ones (the step's start).
+Vec3 blend(const float *x, const float *y, const float *z, const Vertex &v);
+
 }  // namespace ccd_world

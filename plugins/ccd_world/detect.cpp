@@ -29,18 +29,6 @@ constexpr double kNear = 0.05;
 // Below this a weight (of a blend of blends) carries nothing.
 constexpr float kNoWeight = 1e-7f;
 
-Vec3 start_of_step(const tether_particles &p, const Vertex &v) {
-    Vec3 x = Vec3::Zero();
-    for (uint32_t k = 0; k < v.count; ++k) x += double(v.weight[k]) * Vec3(p.px[v.particle[k]], p.py[v.particle[k]], p.pz[v.particle[k]]);
-    return x;
-}
-
-Vec3 current(const tether_particles &p, const Vertex &v) {
-    Vec3 x = Vec3::Zero();
-    for (uint32_t k = 0; k < v.count; ++k) x += double(v.weight[k]) * Vec3(p.x[v.particle[k]], p.y[v.particle[k]], p.z[v.particle[k]]);
-    return x;
-}
-
 // Moving bodies are tested where they were when the step began, grown by how
 // far their vertices moved since: a pair that may meet within the step gets
 // its contact before it overlaps (a speculative contact), which is what stops
@@ -52,8 +40,8 @@ void place_moving(const tether_particles &p, State &s) {
         double motion = 0;
         for (uint32_t k = 0; k < b.count; ++k) {
             const uint32_t v = b.first + k;
-            s.swept[2 * b.first + k] = s.placed[v] = start_of_step(p, s.vertices[v]);
-            const Vec3 &now = s.swept[2 * b.first + b.count + k] = current(p, s.vertices[v]);
+            s.swept[2 * b.first + k] = s.placed[v] = blend(p.px, p.py, p.pz, s.vertices[v]);
+            const Vec3 &now = s.swept[2 * b.first + b.count + k] = blend(p.x, p.y, p.z, s.vertices[v]);
             motion = std::max(motion, (now - s.placed[v]).norm());
             box.grow(s.placed[v]);
         }
@@ -73,7 +61,7 @@ bool share_a_particle(const State &s, const Body &a, const Body &b) {
 }
 
 // A contact's particles and weights, at most 3 vertices × 4 particles a side.
-struct Blend {
+struct ContactParticles {
     uint32_t count = 0;
     uint32_t particle[24];
     float weight[24];
@@ -99,34 +87,34 @@ struct Blend {
 // keeps its largest weights, each side rescaled to its sum).
 void emit(const tether_particles &p, const State &s, const Body &a, const Body &b, const Vec3 &n,
           const ContactPoint &point, const tether_contacts &out) {
-    Blend blend;
-    blend.add(s, a, point.a, 1.0f, false);
-    blend.add(s, b, point.b, -1.0f, true);
+    ContactParticles parts;
+    parts.add(s, a, point.a, 1.0f, false);
+    parts.add(s, b, point.b, -1.0f, true);
     tether_contact c{};
     double target = a.radius + b.radius;
     uint32_t order[24], movable = 0;
-    for (uint32_t k = 0; k < blend.count; ++k) {
-        const uint32_t i = blend.particle[k];
-        if (p.inv_mass[i] == 0) target -= double(blend.weight[k]) * (n.x() * p.x[i] + n.y() * p.y[i] + n.z() * p.z[i]);
-        else if (std::abs(blend.weight[k]) > kNoWeight) order[movable++] = k;
+    for (uint32_t k = 0; k < parts.count; ++k) {
+        const uint32_t i = parts.particle[k];
+        if (p.inv_mass[i] == 0) target -= double(parts.weight[k]) * (n.x() * p.x[i] + n.y() * p.y[i] + n.z() * p.z[i]);
+        else if (std::abs(parts.weight[k]) > kNoWeight) order[movable++] = k;
     }
     if (movable == 0) return;
     float rescale[2] = {1, 1};
     if (movable > TETHER_CONTACT_MAX) {
         float all[2] = {0, 0}, kept[2] = {0, 0};
-        for (uint32_t k = 0; k < movable; ++k) all[blend.side_b[order[k]]] += blend.weight[order[k]];
+        for (uint32_t k = 0; k < movable; ++k) all[parts.side_b[order[k]]] += parts.weight[order[k]];
         // Largest weights first; insertion sort, which keeps ties in order and allocates nothing.
         for (uint32_t k = 1; k < movable; ++k)
-            for (uint32_t j = k; j > 0 && std::abs(blend.weight[order[j]]) > std::abs(blend.weight[order[j - 1]]); --j)
+            for (uint32_t j = k; j > 0 && std::abs(parts.weight[order[j]]) > std::abs(parts.weight[order[j - 1]]); --j)
                 std::swap(order[j], order[j - 1]);
         movable = TETHER_CONTACT_MAX;
-        for (uint32_t k = 0; k < movable; ++k) kept[blend.side_b[order[k]]] += blend.weight[order[k]];
+        for (uint32_t k = 0; k < movable; ++k) kept[parts.side_b[order[k]]] += parts.weight[order[k]];
         for (int side = 0; side < 2; ++side) rescale[side] = kept[side] != 0 ? all[side] / kept[side] : 1.0f;
     }
     c.count = movable;
     for (uint32_t k = 0; k < movable; ++k) {
-        c.particle[k] = blend.particle[order[k]];
-        c.weight[k] = blend.weight[order[k]] * rescale[blend.side_b[order[k]]];
+        c.particle[k] = parts.particle[order[k]];
+        c.weight[k] = parts.weight[order[k]] * rescale[parts.side_b[order[k]]];
     }
     c.normal[0] = float(n.x()), c.normal[1] = float(n.y()), c.normal[2] = float(n.z());
     c.target = float(target);
