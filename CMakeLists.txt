@@ -48,6 +48,7 @@ target_compile_options(tether_plugin_api INTERFACE
 include(cmake/TetherPlugin.cmake)
 include(cmake/TetherSceneTests.cmake)
 
+add_subdirectory(shapes)
 add_subdirectory(runtime)
 add_subdirectory(plugins)
 

@@ -190,6 +190,12 @@ tether = {}
 ---@return tether.World
 function tether.world(params) end
 
+---Reads a Wavefront OBJ mesh: vertices {{x, y, z}, ...} and triangles {{a, b, c}, ...} (1-based).
+---@param path string
+---@return number[][] vertices
+---@return integer[][] triangles
+function tether.load_obj(path) end
+
 ---Writes a PNG picture of a world (default: the last created).
 ---@param path string
 ---@param options? {world?: tether.World, size?: string, camera?: table, panel?: boolean, name?: string, ms_per_step?: number}

@@ -25,6 +25,7 @@ add_library(tether_runtime_objects OBJECT
   lua/lua_module.cpp
   lua/lua_host.cpp
   lua/lua_render.cpp
+  lua/lua_obj.cpp
   bench/reference_cloth_loop.cpp
   bench/pareto.cpp
   bench/problem_run.cpp
@@ -60,12 +61,14 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 target_link_libraries(tether_runtime_objects PUBLIC PkgConfig::IMGUI PkgConfig::STB OpenGL::OpenGL OpenGL::EGL)
+# tether.load_obj reads meshes with the shapes library's loader.
+target_link_libraries(tether_runtime_objects PUBLIC tether_shapes)
 
 add_library(tether_runtime STATIC)
 target_link_libraries(tether_runtime PUBLIC tether_runtime_objects PkgConfig::LUA)
 
 # Plugins are opened at run time, so building either image builds them too.
-set(builtin_plugins verlet xpbd stick pin box_world plane orthogonal limits)
+set(builtin_plugins verlet xpbd stick pin box_world plane orthogonal limits ccd_world)
 
 add_executable(tether cli/main.cpp cli/options.cpp bench/bench_command.cpp cli/shard.cpp cli/junit_report.cpp cli/recorder.cpp cli/progress.cpp
   cli/run_command.cpp cli/run_pictures.cpp cli/test_command.cpp cli/plugins_command.cpp)

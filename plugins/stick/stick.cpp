@@ -20,7 +20,7 @@ namespace {
 // of the rare compliant sticks.
 struct Stick {
     uint32_t a, b;      // the two particles
-    float rest_sq;      // r², negated (sign bit set) for the exact projection
+    float rest_sq;      // r² for the approximation; −r (sign bit set) for the exact projection
     float wa;           // w_a/(w_a+w_b); −1 marks a stick for the scalar path:
                         // compliant, or both ends immovable
     float rest;         // rest length r (parameter)
@@ -71,7 +71,7 @@ int init(const tether_particles *p, void *item, char *err, size_t err_size) noex
                       double(c.rest));
         return 1;
     }
-    c.rest_sq = c.approx ? rest_sq : -rest_sq;
+    c.rest_sq = c.approx ? rest_sq : -c.rest;
     const float wa = p->inv_mass[c.a], wb = p->inv_mass[c.b], w = wa + wb;
     c.inv_mass_sum = w;
     c.weight_a = w > 0 ? wa / w : 0.0f;
@@ -86,14 +86,15 @@ int init(const tether_particles *p, void *item, char *err, size_t err_size) noex
     return 0;
 }
 
-// The correction factor s: δ' = (1 − s)·δ has length r. Exact: s = 1 − √(r²/δ·δ).
+// The correction factor s: δ' = (1 − s)·δ has length r. Exact: s = 1 − r/|δ|.
 // Approximate (|δ| ≈ (r² + δ·δ)/(2r)): s = (δ·δ − r²)/(δ·δ + r²), which is
 // 1 − 2r²/(δ·δ + r²) without cancelling 1 − (≈1), and exactly 0 at rest.
-inline float factor(float d2, float rest_sq_signed) {
+// `rest` is the item's hot field: r² (approximate) or −r (exact).
+inline float factor(float d2, float rest) {
     float s;
-    if (std::signbit(rest_sq_signed)) s = 1.0f - std::sqrt(-rest_sq_signed / d2);
-    else s = (d2 - rest_sq_signed) / (d2 + rest_sq_signed);
-    return d2 > kCoincidentSq ? s : 0.0f;  // coincident: r²/0 or 0/0 selected away
+    if (std::signbit(rest)) s = 1.0f - std::fabs(rest) / std::sqrt(d2);
+    else s = (d2 - rest) / (d2 + rest);
+    return d2 > kCoincidentSq ? s : 0.0f;  // coincident: r/0 or 0/0 selected away
 }
 
 // XPBD (Macklin et al. 2016): C = |δ| − r, Δλ = (−C − α̃λ)/(w_a + w_b + α̃),
@@ -118,7 +119,7 @@ inline void project_compliant(tether_particles *p, Stick &c, const tether_step *
 inline void project_classic(tether_particles *p, const Stick &c) {
     float *x = p->x, *y = p->y, *z = p->z;
     const float dx = x[c.b] - x[c.a], dy = y[c.b] - y[c.a], dz = z[c.b] - z[c.a];
-    const float f = factor(length_sq(dx, dy, dz), -c.rest * c.rest);
+    const float f = factor(length_sq(dx, dy, dz), -c.rest);
     const float sa = c.weight_a * f, sb = c.weight_b * f;
     x[c.a] += sa * dx, y[c.a] += sa * dy, z[c.a] += sa * dz;
     x[c.b] -= sb * dx, y[c.b] -= sb * dy, z[c.b] -= sb * dz;
@@ -252,7 +253,8 @@ inline bool project_eight(tether_particles *p, Stick *c) {
     const __m256 approx = _mm256_div_ps(_mm256_sub_ps(d2, r2), _mm256_add_ps(d2, r2));
     __m256 f = approx;
     if (const int exact_lanes = _mm256_movemask_ps(rest_sq)) {
-        const __m256 exact = _mm256_sub_ps(_mm256_set1_ps(1.0f), _mm256_sqrt_ps(_mm256_div_ps(r2, d2)));
+        // r2 holds |−r| = r in these lanes: s = 1 − r/|δ|, as the scalar path.
+        const __m256 exact = _mm256_sub_ps(_mm256_set1_ps(1.0f), _mm256_div_ps(r2, _mm256_sqrt_ps(d2)));
         f = exact_lanes == 0xFF ? exact : _mm256_blendv_ps(approx, exact, rest_sq);
     }
     f = _mm256_and_ps(f, _mm256_cmp_ps(d2, _mm256_set1_ps(kCoincidentSq), _CMP_GT_OQ));

@@ -2,6 +2,7 @@
 
 #include "layout/layout.h"
 #include "lua/lua_handles.h"
+#include "lua/lua_obj.h"
 #include "lua/lua_render.h"
 
 #include <filesystem>
@@ -120,6 +121,8 @@ extern "C" int luaopen_tether(lua_State *L) {
     lua_setfield(L, -2, "world");
     lua_pushcfunction(L, tether_load);
     lua_setfield(L, -2, "load");
+    lua_pushcfunction(L, load_obj);
+    lua_setfield(L, -2, "load_obj");
     lua_newtable(L);
     lua_setfield(L, -2, "args");
     lua_pushstring(L, TETHER_VERSION);

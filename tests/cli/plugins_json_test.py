@@ -36,7 +36,7 @@ class BuiltinSchemas(unittest.TestCase):
                           "pin": "constraint", "orthogonal": "constraint", "min_distance": "constraint",
                           "max_distance": "constraint", "distance_range": "constraint",
                           "angle_limit": "constraint", "hinge_limit": "constraint",
-                          "box_world": "collider", "plane": "collider"})
+                          "box_world": "collider", "plane": "collider", "hull_vertex": "collider"})
         for plugin in self.listing["plugins"]:
             self.assertIsNone(plugin["refused"])
             self.assertEqual(plugin["library"], os.path.join(builtin, plugin["name"] + ".so"))

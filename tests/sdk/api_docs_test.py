@@ -45,7 +45,7 @@ class ApiDocs(unittest.TestCase):
         self.assertTrue(META.startswith("---@meta tether\n"))
 
     def test_every_module_function_and_field_is_documented(self):
-        self.assertEqual(sorted(self.fields), ["args", "camera", "load", "snapshot", "version", "world"])
+        self.assertEqual(sorted(self.fields), ["args", "camera", "load", "load_obj", "snapshot", "version", "world"])
         annotated = set(re.findall(r"^function tether\.(\w+)\(", META, re.M))
         self.assertEqual(annotated, {k for k, t in self.fields.items() if t == "function"})
         for name, kind in self.fields.items():
