@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <cstdio>
 #include <iterator>
+#include <utility>
 
 #if defined(__AVX2__)
 #include <immintrin.h>
@@ -33,8 +34,8 @@ struct Stick {
     uint32_t fallbacks; // SHAKE steps refused by the safeguard, projected classically
 };
 
-// Below this |δ|² (|δ| ≈ 1e-15) the direction a→b is rounding noise; such a
-// stick is left alone rather than pushed along a made-up direction.
+// Below this |δ|² (|δ| ≈ 1e-15) the direction a→b is rounding noise, so a
+// stick whose ends meet is not projected along it (see separate()).
 constexpr float kCoincidentSq = 1e-30f;
 
 // One expression for |δ|² in init() and project(), built without FMA
@@ -72,6 +73,11 @@ int init(const tether_particles *p, void *item, char *err, size_t err_size) noex
         return 1;
     }
     c.rest_sq = c.approx ? rest_sq : -rest_sq;
+    // The second end's weight is derived as 1 − the first's, which is accurate
+    // only when it is the larger weight: the first end is made the heavier
+    // (a 1:10⁶ stick the other way round would lose 5% of the heavy end's
+    // weight to rounding, and momentum with it). Swapping ends changes nothing else.
+    if (p->inv_mass[c.a] > p->inv_mass[c.b]) std::swap(c.a, c.b);
     const float wa = p->inv_mass[c.a], wb = p->inv_mass[c.b], w = wa + wb;
     c.inv_mass_sum = w;
     c.weight_a = w > 0 ? wa / w : 0.0f;
@@ -96,6 +102,29 @@ inline float factor(float d2, float rest_sq_signed) {
     return d2 > kCoincidentSq ? s : 0.0f;  // coincident: r²/0 or 0/0 selected away
 }
 
+// Coincident ends (|δ|² ≤ kCoincidentSq) give no direction to project along,
+// and left alone a stick of r > 0 would stay violated for good. They are
+// pushed apart along the stick's direction at the start of the (sub)step (x*,
+// which Verlet keeps), or along +x when the ends met then too: a fixed,
+// deterministic choice. a moves by −ka·u, b by +kb·u.
+inline void move_apart(tether_particles *p, const Stick &c, float ka, float kb) {
+    float u[3] = {p->px[c.b] - p->px[c.a], p->py[c.b] - p->py[c.a], p->pz[c.b] - p->pz[c.a]};
+    const float u2 = length_sq(u[0], u[1], u[2]);
+    if (u2 > kCoincidentSq) {
+        const float k = 1.0f / std::sqrt(u2);
+        u[0] *= k, u[1] *= k, u[2] *= k;
+    } else {
+        u[0] = 1.0f, u[1] = 0.0f, u[2] = 0.0f;
+    }
+    p->x[c.a] -= ka * u[0], p->y[c.a] -= ka * u[1], p->z[c.a] -= ka * u[2];
+    p->x[c.b] += kb * u[0], p->y[c.b] += kb * u[1], p->z[c.b] += kb * u[2];
+}
+
+// A rigid stick: the ends go r apart in one projection, mass-weighted.
+inline void separate(tether_particles *p, const Stick &c) {
+    move_apart(p, c, c.weight_a * c.rest, c.weight_b * c.rest);
+}
+
 // XPBD (Macklin et al. 2016): C = |δ| − r, Δλ = (−C − α̃λ)/(w_a + w_b + α̃),
 // α̃ = compliance/dt²; x_a moves by −w_a·∇C·Δλ... along δ/|δ|.
 inline void project_compliant(tether_particles *p, Stick &c, const tether_step *s) {
@@ -103,9 +132,14 @@ inline void project_compliant(tether_particles *p, Stick &c, const tether_step *
     if (s->pass == 0) c.lambda = 0;
     const float dx = x[c.b] - x[c.a], dy = y[c.b] - y[c.a], dz = z[c.b] - z[c.a];
     const float d2 = length_sq(dx, dy, dz);
-    if (!(d2 > kCoincidentSq) || c.inv_mass_sum == 0) return;
-    const float len = std::sqrt(d2);
     const float alpha = c.compliance / (s->dt * s->dt);
+    if (d2 <= kCoincidentSq) {  // C = −r along move_apart()'s direction
+        if (c.rest == 0) return;
+        const float dlambda = (c.rest - alpha * c.lambda) / (c.inv_mass_sum + alpha);
+        c.lambda += dlambda;
+        return move_apart(p, c, p->inv_mass[c.a] * dlambda, p->inv_mass[c.b] * dlambda);
+    }
+    const float len = std::sqrt(d2);
     const float dlambda = (-(len - c.rest) - alpha * c.lambda) / (c.inv_mass_sum + alpha);
     c.lambda += dlambda;
     const float k = -dlambda / len;  // per unit δ
@@ -118,7 +152,9 @@ inline void project_compliant(tether_particles *p, Stick &c, const tether_step *
 inline void project_classic(tether_particles *p, const Stick &c) {
     float *x = p->x, *y = p->y, *z = p->z;
     const float dx = x[c.b] - x[c.a], dy = y[c.b] - y[c.a], dz = z[c.b] - z[c.a];
-    const float f = factor(length_sq(dx, dy, dz), -c.rest * c.rest);
+    const float d2 = length_sq(dx, dy, dz);
+    if (d2 <= kCoincidentSq && c.rest > 0) return separate(p, c);
+    const float f = factor(d2, -c.rest * c.rest);
     const float sa = c.weight_a * f, sb = c.weight_b * f;
     x[c.a] += sa * dx, y[c.a] += sa * dy, z[c.a] += sa * dz;
     x[c.b] -= sb * dx, y[c.b] -= sb * dy, z[c.b] -= sb * dz;
@@ -181,7 +217,9 @@ inline void project_one(tether_particles *p, Stick &c, const tether_step *s) {
     float *__restrict y = p->y;
     float *__restrict z = p->z;
     const float dx = x[c.b] - x[c.a], dy = y[c.b] - y[c.a], dz = z[c.b] - z[c.a];
-    const float f = factor(length_sq(dx, dy, dz), c.rest_sq);
+    const float d2 = length_sq(dx, dy, dz);
+    if (d2 <= kCoincidentSq && c.rest_sq != 0) [[unlikely]] return separate(p, c);
+    const float f = factor(d2, c.rest_sq);
     const float sa = c.wa * f, sb = (1.0f - c.wa) * f;
     x[c.a] += sa * dx, y[c.a] += sa * dy, z[c.a] += sa * dz;
     x[c.b] -= sb * dx, y[c.b] -= sb * dy, z[c.b] -= sb * dz;
@@ -232,7 +270,13 @@ inline bool project_eight(tether_particles *p, Stick *c) {
         const __m256 exact = _mm256_sub_ps(_mm256_set1_ps(1.0f), _mm256_sqrt_ps(_mm256_div_ps(r2, d2)));
         f = exact_lanes == 0xFF ? exact : _mm256_blendv_ps(approx, exact, rest_sq);
     }
-    f = _mm256_and_ps(f, _mm256_cmp_ps(d2, _mm256_set1_ps(kCoincidentSq), _CMP_GT_OQ));
+    const __m256 apart = _mm256_cmp_ps(d2, _mm256_set1_ps(kCoincidentSq), _CMP_GT_OQ);
+    // Coincident ends of a stick with r > 0 are separated by the scalar path
+    // (nothing is stored yet); with r = 0 they are at rest, f = 0.
+    const __m256 coincident = _mm256_cmp_ps(d2, _mm256_set1_ps(kCoincidentSq), _CMP_LE_OQ);
+    if (_mm256_movemask_ps(_mm256_and_ps(coincident, _mm256_cmp_ps(r2, _mm256_setzero_ps(), _CMP_GT_OQ))))
+        return false;
+    f = _mm256_and_ps(f, apart);
     const __m256 sa = _mm256_mul_ps(wa, f);
     const __m256 sb = _mm256_mul_ps(_mm256_sub_ps(_mm256_set1_ps(1.0f), wa), f);
     xa = _mm256_add_ps(xa, _mm256_mul_ps(sa, dx)), ya = _mm256_add_ps(ya, _mm256_mul_ps(sa, dy));

@@ -205,10 +205,13 @@ TEST(Stick, ProjectionConservesLinearMomentum) {
     }
 }
 
-TEST(Stick, CoincidentParticlesStayFiniteAndStill) {
+// Coincident ends give no direction: a stick at rest length 0 leaves them,
+// one of r > 0 pushes them r apart along where they came from (x*), or along
+// +x when they met there too — never NaN, never left violated.
+TEST(Stick, CoincidentParticlesStayAtRestLengthZero) {
     const Vec3 c = {0.5f, 0.5f, 0.5f};
     for (bool approx : {false, true}) {
-        for (double rest : {kDerived, 0.0, 1.0}) {
+        for (double rest : {kDerived, 0.0}) {
             SCOPED_TRACE(testing::Message() << (approx ? "approx" : "exact") << " rest=" << rest);
             OneStick s(c, c, approx, rest);
             ASSERT_EQ(s.error, "");
@@ -216,6 +219,67 @@ TEST(Stick, CoincidentParticlesStayFiniteAndStill) {
             EXPECT_EQ(s.p.pos(0), c);
             EXPECT_EQ(s.p.pos(1), c);
         }
+    }
+}
+
+TEST(Stick, CoincidentParticlesSeparateAlongTheirStartOfStepDirection) {
+    const Vec3 c = {0.5f, 0.5f, 0.5f};
+    for (bool approx : {false, true}) {
+        SCOPED_TRACE(approx ? "approx" : "exact");
+        OneStick s(c, c, approx, 2.0, 1.0f, 1.0f / 3);  // m_a = 1, m_b = 3
+        s.p.py[1] = c[1] + 1;                            // b came from above a
+        s.project();
+        EXPECT_NEAR(s.length(), 2.0f, 1e-6f);
+        EXPECT_NEAR(s.p.pos(0)[1], c[1] - 1.5f, 1e-6f);  // a takes 3/4 of the move, down
+        EXPECT_NEAR(s.p.pos(1)[1], c[1] + 0.5f, 1e-6f);
+        EXPECT_EQ(s.p.pos(0)[0], c[0]);
+    }
+}
+
+TEST(Stick, CoincidentEverywhereSeparatesAlongX) {
+    const Vec3 c = {0.5f, 0.5f, 0.5f};
+    OneStick s(c, c, false, 1.0);
+    s.project();
+    EXPECT_EQ(s.p.pos(0), (Vec3{0.0f, 0.5f, 0.5f}));
+    EXPECT_EQ(s.p.pos(1), (Vec3{1.0f, 0.5f, 0.5f}));
+}
+
+// The SIMD path hands a group of eight with a coincident stick to the scalar
+// one, so independent calls separate them too.
+TEST(Stick, CoincidentParticlesSeparateInIndependentCalls) {
+    Particles p(16);
+    Items items(stick(), 8);
+    for (uint32_t k = 0; k < 8; ++k) {
+        const Vec3 at = {float(k), 0, 0};
+        p.place(2 * k, at);
+        p.place(2 * k + 1, k == 5 ? at : Vec3{float(k), 0.5f, 0});
+        items.set("a", 2 * k, k).set("b", 2 * k + 1, k).set("rest", 0.5, k);
+    }
+    ASSERT_EQ(items.init(stick().init, p.view()), "");
+    tether_particles view = p.view();
+    tether_step step{};
+    step.independent = 1;
+    stick().project(&view, items.data(), items.count(), &step);
+    for (uint32_t k = 0; k < 8; ++k) EXPECT_NEAR(distance(p, 2 * k, 2 * k + 1), 0.5f, 1e-6f) << k;
+}
+
+// With the lighter end first, 1 − (its weight) would round the heavy end's
+// small weight (by 5% at 1:10⁶): init puts the heavier end first, so momentum
+// holds either way round. The heavy particle sits at the origin, where float
+// resolves its tiny move (near 1.5 m it would be 4 ulps: see the stress suite).
+TEST(Stick, ExtremeMassRatioConservesMomentumEitherWayRound) {
+    for (bool heavy_first : {true, false}) {
+        SCOPED_TRACE(heavy_first ? "heavy first" : "light first");
+        const float w_heavy = 1e-6f;
+        const Vec3 heavy_at = {0, 0, 0}, light_at = {0, 1.5f, 0};
+        OneStick s(heavy_first ? heavy_at : light_at, heavy_first ? light_at : heavy_at, false, 1.0,
+                   heavy_first ? w_heavy : 1.0f, heavy_first ? 1.0f : w_heavy);
+        ASSERT_EQ(s.error, "");
+        const uint32_t heavy = heavy_first ? 0 : 1, light = 1 - heavy;
+        s.project();
+        const double moved_heavy = s.p.y[heavy] - heavy_at[1], moved_light = light_at[1] - s.p.y[light];
+        EXPECT_NEAR(moved_heavy / w_heavy, moved_light, 1e-6 * moved_light);  // equal and opposite momenta
+        EXPECT_NEAR(s.length(), 1.0f, 1e-6f);
     }
 }
 
