@@ -5,7 +5,46 @@
 
 namespace tether {
 
-void Watchdog::arm(const Particles &p, const float gravity[3], double dt) {
+namespace {
+
+bool finite3(double x, double y, double z) { return std::isfinite(x) && std::isfinite(y) && std::isfinite(z); }
+
+double largest(double x, double y, double z) { return std::max({std::fabs(x), std::fabs(y), std::fabs(z)}); }
+
+// The double-precision verdict on a state, when the float pass flagged it
+// (or before the first step): false when it has really diverged, with the
+// reason and the worst particle — a non-finite one first, then one out of
+// range, then the one with the most kinetic energy.
+bool confirm(const Particles &p, double dt, double energy_limit, Divergence *d) {
+    double kinetic = 0, worst_energy = -1, worst_reach = -1;
+    int64_t not_finite = -1, out_of_range = -1, energetic = -1;
+    for (uint32_t i = 0; i < p.size(); ++i) {
+        const double x = p.x[i], y = p.y[i], z = p.z[i];
+        if (!finite3(x, y, z) || !finite3(p.px[i], p.py[i], p.pz[i])) {
+            if (not_finite < 0) not_finite = i;
+            continue;
+        }
+        const double reach = std::max(largest(x, y, z), largest(p.px[i], p.py[i], p.pz[i]));
+        if (reach > Watchdog::kMaxPosition && reach > worst_reach) worst_reach = reach, out_of_range = i;
+        if (p.inv_mass[i] == 0) continue;
+        const double vx = (x - p.px[i]) / dt, vy = (y - p.py[i]) / dt, vz = (z - p.pz[i]) / dt;
+        const double e = 0.5 / p.inv_mass[i] * (vx * vx + vy * vy + vz * vz);
+        kinetic += e;
+        if (e > worst_energy) worst_energy = e, energetic = i;
+    }
+    d->kinetic_energy = kinetic;
+    if (not_finite >= 0) d->particle = uint32_t(not_finite), d->reason = "positions are not finite";
+    else if (out_of_range >= 0)
+        d->particle = uint32_t(out_of_range),
+        d->reason = "positions out of range (beyond 1e18 m, where float's squared distances overflow)";
+    else if (kinetic > energy_limit) d->particle = uint32_t(std::max<int64_t>(energetic, 0)), d->reason = "runaway kinetic energy";
+    else return true;
+    return false;
+}
+
+}  // namespace
+
+bool Watchdog::arm(const Particles &p, const float gravity[3], double dt, Divergence *out) {
     double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
     double mass = 0, kinetic = 0;
     for (uint32_t i = 0; i < p.size(); ++i) {
@@ -25,39 +64,37 @@ void Watchdog::arm(const Particles &p, const float gravity[3], double dt) {
     // Gravity acting over at least a metre (a scene of one particle has no size).
     energy_scale_ = kinetic + mass * g * std::max(size, 1.0) + 1e-6;
     armed_ = true;
+    Divergence d;
+    d.energy_scale = energy_scale_;
+    // At the start only finiteness and range can fail: its energy is the scale.
+    if (confirm(p, dt, INFINITY, &d)) return true;
+    *out = d;
+    return false;
 }
 
 bool Watchdog::check(const Particles &p, double dt, uint64_t step, Divergence *out) const {
     const uint32_t n = p.size();
     const float *x = p.x.data(), *y = p.y.data(), *z = p.z.data();
     const float *px = p.px.data(), *py = p.py.data(), *pz = p.pz.data(), *w = p.inv_mass.data();
-    // Branch-free float sums in SIMD lanes first (a NaN or inf anywhere makes
-    // the position sum non-finite); the slow search below runs only on a trip.
-    float position_sum = 0, twice_kinetic = 0;
-#pragma omp simd reduction(+ : position_sum, twice_kinetic)
+    // Branch-free float sums in SIMD lanes first: a NaN anywhere makes the sum
+    // of squared positions NaN, a position beyond ~1.8e19 m makes it infinite.
+    float position_sq = 0, twice_kinetic = 0;
+#pragma omp simd reduction(+ : position_sq, twice_kinetic)
     for (uint32_t i = 0; i < n; ++i) {
-        position_sum += x[i] + y[i] + z[i];
+        position_sq += x[i] * x[i] + y[i] * y[i] + z[i] * z[i];
         const float dx = x[i] - px[i], dy = y[i] - py[i], dz = z[i] - pz[i];
         // Mass without a branch, so the loop vectorises: 0 for immovable (w = 0).
         const float m = float(w[i] > 0) * (1.0f / std::max(w[i], 1e-30f));
         twice_kinetic += m * (dx * dx + dy * dy + dz * dz);
     }
     const double kinetic = 0.5 * double(twice_kinetic) / (dt * dt);
-    const bool finite = std::isfinite(position_sum) && std::isfinite(kinetic);
-    if (finite && kinetic <= kRunawayFactor * energy_scale_) return true;
+    // Every |x| is within range when the sum of squares is (NaN fails the test).
+    if (position_sq <= float(kMaxPosition * kMaxPosition) && kinetic <= kRunawayFactor * energy_scale_) return true;
 
     Divergence d;
     d.step = step;
-    d.kinetic_energy = kinetic;
     d.energy_scale = energy_scale_;
-    double worst = -1;
-    for (uint32_t i = 0; i < n; ++i) {
-        const bool bad = !(std::isfinite(x[i]) && std::isfinite(y[i]) && std::isfinite(z[i]));
-        const double dx = double(x[i]) - px[i], dy = double(y[i]) - py[i], dz = double(z[i]) - pz[i];
-        const double score = bad ? INFINITY : (w[i] > 0 ? (dx * dx + dy * dy + dz * dz) / w[i] : 0);
-        if (score > worst) worst = score, d.particle = i;
-    }
-    d.reason = finite ? "runaway kinetic energy" : "positions are not finite";
+    if (confirm(p, dt, kRunawayFactor * energy_scale_, &d)) return true;
     *out = d;
     return false;
 }

@@ -4,7 +4,11 @@
 // away. It tells divergence from inaccuracy by scale, not by error: a run is
 // diverged when its kinetic energy exceeds a thousand times the scene's own
 // energy scale (what it started with, plus what gravity could give its mass
-// across its size), which an inaccurate but bounded run never reaches.
+// across its size), which an inaccurate but bounded run never reaches. It
+// also stops a state that leaves float's safe range (|x| > kMaxPosition),
+// before a squared distance overflows into NaN, and refuses to start from one.
+// The per-step pass runs in float for speed; whatever it flags is confirmed
+// in double, so a float overflow of a legitimate sum is no divergence.
 #include "core/particles.h"
 
 #include <cstdint>
@@ -15,19 +19,22 @@ namespace tether {
 struct Divergence {
     uint64_t step = 0;
     uint32_t particle = 0;  // 0-based; the worst one
-    std::string reason;     // "not finite", "runaway kinetic energy"
+    std::string reason;     // "positions are not finite", "runaway kinetic energy", ...
     double kinetic_energy = 0, energy_scale = 0;
 };
 
 class Watchdog {
 public:
-    // Sets the energy scale from the state before the first step.
-    void arm(const Particles &p, const float gravity[3], double dt);
+    // Sets the energy scale from the state before the first step; false, with
+    // *out filled, when that state is already not finite or out of range.
+    bool arm(const Particles &p, const float gravity[3], double dt, Divergence *out);
     bool armed() const { return armed_; }
     // False, with *out filled, when the state has diverged.
     bool check(const Particles &p, double dt, uint64_t step, Divergence *out) const;
 
     static constexpr double kRunawayFactor = 1e3;
+    // Beyond this (m) two positions' squared distance may overflow float.
+    static constexpr double kMaxPosition = 1e18;
 
 private:
     bool armed_ = false;

@@ -116,8 +116,11 @@ const tether_host World::host_calls_ = {&World::host_detect, &World::host_relax}
 bool World::step() {
     if (divergence_) return false;
     prepare();
-    if (settings_.watchdog && !watchdog_.armed()) watchdog_.arm(particles_, settings_.gravity, settings_.dt);
     view_ = particles_.view();
+    if (settings_.watchdog && !watchdog_.armed()) {
+        Divergence d;
+        if (!watchdog_.arm(particles_, settings_.gravity, settings_.dt, &d)) return stop(d);
+    }
     tether_step s{};
     s.dt = settings_.dt;
     std::copy(std::begin(settings_.gravity), std::end(settings_.gravity), s.gravity);
@@ -132,19 +135,21 @@ bool World::step() {
     if (settings_.watchdog) {
         StageTimer timer(profile_.get(), &watchdog_, "watchdog", "");
         Divergence d;
-        if (!watchdog_.check(particles_, settings_.dt, steps_, &d)) {
-            divergence_ = d;
-            double worst = -1;
-            for (ConstraintBatch &b : constraints_) {
-                if (!b.kind()->residual || b.active() == 0) continue;
-                double sum = 0, max = 0;
-                b.kind()->residual(&view_, b.items(), b.active(), &sum, &max);
-                if (!(max <= worst)) worst = max, divergence_kind_ = b.kind()->name;  // NaN counts as worst
-            }
-            return false;
-        }
+        if (!watchdog_.check(particles_, settings_.dt, steps_, &d)) return stop(d);
     }
     return true;
+}
+
+bool World::stop(const Divergence &d) {
+    divergence_ = d;
+    double worst = -1;
+    for (ConstraintBatch &b : constraints_) {
+        if (!b.kind()->residual || b.active() == 0) continue;
+        double sum = 0, max = 0;
+        b.kind()->residual(&view_, b.items(), b.active(), &sum, &max);
+        if (!(max <= worst)) worst = max, divergence_kind_ = b.kind()->name;  // NaN counts as worst
+    }
+    return false;
 }
 
 std::string World::divergence_message() const {

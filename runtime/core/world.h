@@ -118,6 +118,8 @@ private:
     void relax(const tether_step &s);
     void project(ConstraintBatch &b, const ConstraintBatch::Range &r, const tether_step &s);
     void prepare();
+    // Records the watchdog's verdict and the kind with the largest error; returns false.
+    bool stop(const Divergence &d);
     ConstraintBatch &batch_for(const tether_constraint_kind *kind);
 
     Particles particles_;
