@@ -35,13 +35,19 @@ void clamp_axis(float *__restrict x, const float *__restrict inv_mass, uint32_t 
     }
 }
 
+// The previous position x* is clamped too. After any step every particle is
+// inside, so x* is outside only when the particle was put there (a scene
+// starting inside a wall, w:set_pos): it is moved in without that move
+// becoming velocity — a body started 50 m inside a wall would otherwise
+// leave it at 3 km/s. A normal collision (x* inside) is untouched by this.
 void project(tether_particles *p, const void *items, uint32_t count, void *, const tether_step *) noexcept {
     const Box *boxes = static_cast<const Box *>(items);
-    for (uint32_t b = 0; b < count; ++b) {
-        clamp_axis(p->x, p->inv_mass, p->count, boxes[b].min[0], boxes[b].max[0]);
-        clamp_axis(p->y, p->inv_mass, p->count, boxes[b].min[1], boxes[b].max[1]);
-        clamp_axis(p->z, p->inv_mass, p->count, boxes[b].min[2], boxes[b].max[2]);
-    }
+    for (uint32_t b = 0; b < count; ++b)
+        for (int k = 0; k < 3; ++k) {
+            float *x = k == 0 ? p->x : k == 1 ? p->y : p->z, *px = k == 0 ? p->px : k == 1 ? p->py : p->pz;
+            clamp_axis(x, p->inv_mass, p->count, boxes[b].min[k], boxes[b].max[k]);
+            clamp_axis(px, p->inv_mass, p->count, boxes[b].min[k], boxes[b].max[k]);
+        }
 }
 
 constexpr tether_param kParams[] = {

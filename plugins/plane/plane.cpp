@@ -50,9 +50,16 @@ void push_out(uint32_t count, float *__restrict x, float *__restrict y, float *_
     }
 }
 
+// The previous position x* is pushed out too: it is behind the plane only
+// when the particle was put there (a scene starting below the ground), and
+// is then moved out without that move becoming velocity. A normal collision
+// (x* on the allowed side) is untouched by this.
 void project(tether_particles *p, const void *items, uint32_t count, void *, const tether_step *) noexcept {
     const Plane *planes = static_cast<const Plane *>(items);
-    for (uint32_t k = 0; k < count; ++k) push_out(p->count, p->x, p->y, p->z, p->inv_mass, planes[k]);
+    for (uint32_t k = 0; k < count; ++k) {
+        push_out(p->count, p->x, p->y, p->z, p->inv_mass, planes[k]);
+        push_out(p->count, p->px, p->py, p->pz, p->inv_mass, planes[k]);
+    }
 }
 
 constexpr tether_param kParams[] = {

@@ -171,6 +171,7 @@ int w_set(lua_State *L) {
     run_init(L, what.c_str(), kind->init(), w.world->particles().view(), changed.data());
     std::copy(changed.begin(), changed.end(), record);
     if (kind->collider()) w.world->collider_changed(kind->collider());
+    else w.world->state_edited();
     return 0;
 }
 
@@ -213,6 +214,7 @@ int w_set_pos(lua_State *L) {
     check_coordinates(L, "w:set_pos", v);
     Particles &p = w.world->particles();
     p.x[i] = float(v[0]), p.y[i] = float(v[1]), p.z[i] = float(v[2]);
+    w.world->state_edited();
     return 0;
 }
 
@@ -236,6 +238,7 @@ int w_set_vel(lua_State *L) {
     Particles &p = w.world->particles();
     const double dt = w.world->settings().dt;
     p.px[i] = float(p.x[i] - v[0] * dt), p.py[i] = float(p.y[i] - v[1] * dt), p.pz[i] = float(p.z[i] - v[2] * dt);
+    w.world->state_edited();
     return 0;
 }
 

@@ -57,6 +57,24 @@ TEST(BoxWorld, ClampsMovableParticlesIntoTheBoxAndLeavesTheRest) {
     EXPECT_EQ(p.pos(4), (Vec3{9, 9, 9}));
 }
 
+// A particle that starts outside (x* outside too) is moved in with x*, so the
+// move is no velocity; one that crossed the wall this step (x* inside) keeps
+// its x* and bounces as Verlet makes it.
+TEST(BoxWorld, AParticleStartedOutsideIsMovedInWithoutGainingVelocity) {
+    Particles p(2);
+    p.place(0, {50, 0.5f, 0.5f});  // started 49 m outside, at rest
+    p.place(1, {1.5f, 0.5f, 0.5f});
+    p.px[1] = 0.75f;  // came from inside
+    Items items(box_world());
+    items.set("min", Vec3{0, 0, 0}).set("max", Vec3{1, 1, 1});
+    ASSERT_EQ(items.init(box_world().init, p.view()), "");
+    tether_test::project(box_world(), p, items);
+    EXPECT_EQ(p.pos(0), (Vec3{1, 0.5f, 0.5f}));
+    EXPECT_EQ(p.px[0], 1.0f);   // at rest still
+    EXPECT_EQ(p.pos(1), (Vec3{1, 0.5f, 0.5f}));
+    EXPECT_EQ(p.px[1], 0.75f);  // untouched: the collision's velocity is Verlet's
+}
+
 // Enough particles for the vectorised body and its scalar tail to both run.
 TEST(BoxWorld, EveryParticleOfALargeCloudEndsInside) {
     const uint32_t n = 1000;

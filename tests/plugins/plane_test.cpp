@@ -55,6 +55,22 @@ TEST(Plane, PushesParticlesBelowOntoThePlaneAndLeavesTheRest) {
     EXPECT_EQ(p.pos(3), (Vec3{1, -2, 1}));
 }
 
+// A particle that starts below (x* below too) comes out with x*, so the push
+// is no velocity; one that crossed this step (x* above) keeps its x*.
+TEST(Plane, AParticleStartedBelowComesOutWithoutGainingVelocity) {
+    Particles p(2);
+    p.place(0, {1, -40, 2});  // started 40 m below, at rest
+    p.place(1, {1, -0.5f, 2});
+    p.py[1] = 0.25f;  // came from above
+    Items items(plane());
+    ASSERT_EQ(items.init(plane().init, p.view()), "");
+    tether_test::project(plane(), p, items);
+    EXPECT_EQ(p.pos(0), (Vec3{1, 0, 2}));
+    EXPECT_EQ(p.py[0], 0.0f);
+    EXPECT_EQ(p.pos(1), (Vec3{1, 0, 2}));
+    EXPECT_EQ(p.py[1], 0.25f);
+}
+
 // The normal is a direction: (1, 1, 0) means the unit diagonal, and the
 // offset stays a distance from the origin along it.
 TEST(Plane, NormalisesTheNormalAndProjectsAlongIt) {
