@@ -61,8 +61,10 @@ bool Watchdog::arm(const Particles &p, const float gravity[3], double dt, Diverg
                                  : 0;
     const double g = std::sqrt(double(gravity[0]) * gravity[0] + double(gravity[1]) * gravity[1] +
                                double(gravity[2]) * gravity[2]);
-    // Gravity acting over at least a metre (a scene of one particle has no size).
-    energy_scale_ = kinetic + mass * g * std::max(size, 1.0) + 1e-6;
+    // Gravity acting over at least a metre (a scene of one particle has no
+    // size), and the whole mass crossing that in a second.
+    const double reach = std::max(size, 1.0);
+    energy_scale_ = kinetic + mass * g * reach + 0.5 * mass * reach * reach + 1e-6;
     armed_ = true;
     Divergence d;
     d.energy_scale = energy_scale_;

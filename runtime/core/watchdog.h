@@ -4,7 +4,9 @@
 // away. It tells divergence from inaccuracy by scale, not by error: a run is
 // diverged when its kinetic energy exceeds a thousand times the scene's own
 // energy scale (what it started with, plus what gravity could give its mass
-// across its size), which an inaccurate but bounded run never reaches. It
+// across its size, plus its mass moving its size in a second — so a scene
+// without gravity has a scale too), which an inaccurate but bounded run
+// never reaches. The scale is taken again when the scene edits itself. It
 // also stops a state that leaves float's safe range (|x| > kMaxPosition),
 // before a squared distance overflows into NaN, and refuses to start from one.
 // The per-step pass runs in float for speed; whatever it flags is confirmed
@@ -29,6 +31,9 @@ public:
     // *out filled, when that state is already not finite or out of range.
     bool arm(const Particles &p, const float gravity[3], double dt, Divergence *out);
     bool armed() const { return armed_; }
+    // The scene changed the state itself (added particles, set a velocity):
+    // the scale is taken again before the next check.
+    void disarm() { armed_ = false; }
     // False, with *out filled, when the state has diverged.
     bool check(const Particles &p, double dt, uint64_t step, Divergence *out) const;
 

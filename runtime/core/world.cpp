@@ -30,6 +30,7 @@ World::~World() {
 }
 
 uint32_t World::add_particle(const float pos[3], float inverse_mass) {
+    state_edited();
     return particles_.add(pos[0], pos[1], pos[2], inverse_mass);
 }
 
@@ -59,6 +60,7 @@ ConstraintBatch &World::batch_for(const tether_constraint_kind *kind) {
 
 uint32_t World::add_constraint(const tether_constraint_kind *kind, const void *record,
                                const std::vector<uint32_t> &particles, uint32_t group) {
+    state_edited();
     const bool inert = std::all_of(particles.begin(), particles.end(),
                                    [&](uint32_t i) { return particles_.inv_mass[i] == 0; });
     return batch_for(kind).add(record, particles, group, inert);
@@ -77,9 +79,13 @@ void *World::collider_record(const tether_collider_kind *kind, uint32_t id) {
     return find_batch(colliders_, kind)->items.data() + size_t(id) * kind->item_size;
 }
 
-void World::collider_changed(const tether_collider_kind *kind) { find_batch(colliders_, kind)->dirty = true; }
+void World::collider_changed(const tether_collider_kind *kind) {
+    state_edited();
+    find_batch(colliders_, kind)->dirty = true;
+}
 
 uint32_t World::add_collider(const tether_collider_kind *kind, const void *record) {
+    state_edited();
     ColliderBatch *it = find_batch(colliders_, kind);
     if (!it) it = &colliders_.emplace_back(ColliderBatch{kind, {}, 0});
     const auto *bytes = static_cast<const std::byte *>(record);

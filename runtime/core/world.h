@@ -79,6 +79,11 @@ public:
     void set_iterations(uint32_t iterations);
     void set_solver(Solver solver, uint32_t threads);
     void set_watchdog(bool on) { settings_.watchdog = on; }
+    // The scene moved particles or changed items itself (w:set_pos, w:set):
+    // the watchdog takes the scene's energy scale again before the next step,
+    // so a kick the scene gives is not mistaken for a divergence. Adding
+    // particles, constraints and colliders does this by itself.
+    void state_edited() { watchdog_.disarm(); }
 
     // Adds a filled item record; the kind must outlive the world.
     uint32_t add_constraint(const tether_constraint_kind *kind, const void *record,

@@ -114,4 +114,16 @@ TEST(Watchdog, AStartThatIsNotFiniteIsRefused) {
     EXPECT_EQ(d.particle, 0u);
 }
 
+// Without gravity a scene at rest would have no scale at all; its mass
+// crossing its size in a second gives it one: 16 kg over 7 m → 392 J.
+TEST(Watchdog, AWorldWithoutGravityHasAScaleFromItsSize) {
+    Particles p = moving(16, 1, 0, 7.0f / 15);
+    Watchdog w;
+    Divergence d;
+    const float none[3] = {0, 0, 0};
+    ASSERT_TRUE(w.arm(p, none, kDt, &d));
+    for (uint32_t i = 0; i < p.size(); ++i) p.py[i] = float(-6 * kDt);  // all at 6 m/s: 288 J
+    EXPECT_TRUE(w.check(p, kDt, 1, &d)) << d.reason;
+}
+
 }  // namespace

@@ -29,3 +29,24 @@ test("watchdog = false lets a world run on", function()
   w:step(10)
   expect(w:stats().diverged):eq(nil)
 end)
+
+test("a kick the scene gives between steps is not a divergence", function()
+  local w = tether.world {}
+  local b = w:particle { pos = { 0, 0, 0 } }
+  w:step(10)
+  -- 200 m/s: 2e4 J against a scale of 10 J taken before the first step (the
+  -- limit 1000 times that); the watchdog takes the scale again after the
+  -- scene's own edit.
+  w:set_vel(b, 0, 200, 0)
+  w:step(10)
+  expect(w:stats().diverged):eq(nil)
+end)
+
+test("a world without gravity has an energy scale too", function()
+  local w = tether.world { gravity = { 0, 0, 0 } }
+  local a = w:particle { pos = { 0, 0, 0 } }
+  local b = w:particle { pos = { 0, 0, 0 } }
+  w:stick(a, b, { rest = 0.5 })  -- coincident: pushed apart in the first step
+  w:step(10)
+  expect(w:stats().diverged):eq(nil)
+end)
