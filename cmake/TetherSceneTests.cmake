@@ -1,14 +1,15 @@
 # tether_add_scene_tests(DIR [TETHER exe] [WORKING_DIRECTORY dir] [PREFIX name]
-#                        [PLUGIN_PATH dir...])
+#                        [PLUGIN_PATH dir...] [LABELS label...])
 #
 # Registers every *_test.lua below DIR as one CTest test running
 # `tether test FILE`, so `ctest -j` runs scene files in parallel. TETHER
 # defaults to Tether's executable (in Tether's own build, or the installed
 # one found by find_package(Tether)); WORKING_DIRECTORY to the top source
 # directory; PLUGIN_PATH, prepended to TETHER_PLUGIN_PATH, to this build's
-# plugin directory, where tether_add_plugin puts plugins.
+# plugin directory, where tether_add_plugin puts plugins. LABELS are CTest
+# labels for every test (so `ctest -LE stress` can leave a slow set out).
 function(tether_add_scene_tests dir)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "" "TETHER;WORKING_DIRECTORY;PREFIX" "PLUGIN_PATH")
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "TETHER;WORKING_DIRECTORY;PREFIX" "PLUGIN_PATH;LABELS")
   if(NOT arg_TETHER)
     set(arg_TETHER $<TARGET_FILE:Tether::tether>)
   endif()
@@ -33,5 +34,8 @@ function(tether_add_scene_tests dir)
     add_test(NAME ${arg_PREFIX}/${name} COMMAND ${arg_TETHER} test ${file}
              WORKING_DIRECTORY ${arg_WORKING_DIRECTORY})
     set_tests_properties(${arg_PREFIX}/${name} PROPERTIES ENVIRONMENT_MODIFICATION "${environment}")
+    if(arg_LABELS)
+      set_tests_properties(${arg_PREFIX}/${name} PROPERTIES LABELS "${arg_LABELS}")
+    endif()
   endforeach()
 endfunction()

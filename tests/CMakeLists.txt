@@ -8,5 +8,7 @@ add_subdirectory(benchmarks)
 add_subdirectory(bench)
 
 tether_add_scene_tests(${CMAKE_CURRENT_SOURCE_DIR}/scenes)
+# Numerical stability under extreme scenes: bounded steps, figures printed.
+tether_add_scene_tests(${CMAKE_CURRENT_SOURCE_DIR}/stress PREFIX stress LABELS stress)
 add_subdirectory(cli)
 add_subdirectory(sdk)
