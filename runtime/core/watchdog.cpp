@@ -44,7 +44,7 @@ bool confirm(const Particles &p, double dt, double energy_limit, Divergence *d) 
 
 }  // namespace
 
-bool Watchdog::arm(const Particles &p, const float gravity[3], double dt, Divergence *out) {
+bool Watchdog::arm(const Particles &p, const float gravity[3], double dt, uint64_t step, Divergence *out) {
     double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
     double mass = 0, kinetic = 0;
     for (uint32_t i = 0; i < p.size(); ++i) {
@@ -65,13 +65,20 @@ bool Watchdog::arm(const Particles &p, const float gravity[3], double dt, Diverg
     // size), and the whole mass crossing that in a second.
     const double reach = std::max(size, 1.0);
     energy_scale_ = kinetic + mass * g * reach + 0.5 * mass * reach * reach + 1e-6;
+    mass_ = mass, gravity_ = g, armed_step_ = step;
     armed_ = true;
     Divergence d;
+    d.step = step;
     d.energy_scale = energy_scale_;
     // At the start only finiteness and range can fail: its energy is the scale.
     if (confirm(p, dt, INFINITY, &d)) return true;
     *out = d;
     return false;
+}
+
+double Watchdog::limit(double dt, uint64_t steps) const {
+    const double t = double(steps) * dt;
+    return kRunawayFactor * (energy_scale_ + 0.5 * mass_ * gravity_ * gravity_ * t * t);
 }
 
 bool Watchdog::check(const Particles &p, double dt, uint64_t step, Divergence *out) const {
@@ -91,12 +98,13 @@ bool Watchdog::check(const Particles &p, double dt, uint64_t step, Divergence *o
     }
     const double kinetic = 0.5 * double(twice_kinetic) / (dt * dt);
     // Every |x| is within range when the sum of squares is (NaN fails the test).
-    if (position_sq <= float(kMaxPosition * kMaxPosition) && kinetic <= kRunawayFactor * energy_scale_) return true;
+    const double energy_limit = limit(dt, step - armed_step_);
+    if (position_sq <= float(kMaxPosition * kMaxPosition) && kinetic <= energy_limit) return true;
 
     Divergence d;
     d.step = step;
-    d.energy_scale = energy_scale_;
-    if (confirm(p, dt, kRunawayFactor * energy_scale_, &d)) return true;
+    d.energy_scale = energy_limit / kRunawayFactor;
+    if (confirm(p, dt, energy_limit, &d)) return true;
     *out = d;
     return false;
 }

@@ -5,8 +5,10 @@
 // diverged when its kinetic energy exceeds a thousand times the scene's own
 // energy scale (what it started with, plus what gravity could give its mass
 // across its size, plus its mass moving its size in a second — so a scene
-// without gravity has a scale too), which an inaccurate but bounded run
-// never reaches. The scale is taken again when the scene edits itself. It
+// without gravity has a scale too — plus what a free fall of the time run
+// since gives it, so a long fall is no runaway), which an inaccurate but
+// bounded run never reaches. The scale is taken again when the scene edits
+// itself. It
 // also stops a state that leaves float's safe range (|x| > kMaxPosition),
 // before a squared distance overflows into NaN, and refuses to start from one.
 // The per-step pass runs in float for speed; whatever it flags is confirmed
@@ -29,7 +31,7 @@ class Watchdog {
 public:
     // Sets the energy scale from the state before the first step; false, with
     // *out filled, when that state is already not finite or out of range.
-    bool arm(const Particles &p, const float gravity[3], double dt, Divergence *out);
+    bool arm(const Particles &p, const float gravity[3], double dt, uint64_t step, Divergence *out);
     bool armed() const { return armed_; }
     // The scene changed the state itself (added particles, set a velocity):
     // the scale is taken again before the next check.
@@ -42,8 +44,13 @@ public:
     static constexpr double kMaxPosition = 1e18;
 
 private:
+    // The kinetic energy that trips it `steps` steps after arming.
+    double limit(double dt, uint64_t steps) const;
+
     bool armed_ = false;
     double energy_scale_ = 0;
+    double mass_ = 0, gravity_ = 0;  // |g|
+    uint64_t armed_step_ = 0;
 };
 
 }  // namespace tether

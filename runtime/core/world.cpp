@@ -125,7 +125,7 @@ bool World::step() {
     view_ = particles_.view();
     if (settings_.watchdog && !watchdog_.armed()) {
         Divergence d;
-        if (!watchdog_.arm(particles_, settings_.gravity, settings_.dt, &d)) return stop(d);
+        if (!watchdog_.arm(particles_, settings_.gravity, settings_.dt, steps_, &d)) return stop(d);
     }
     tether_step s{};
     s.dt = settings_.dt;

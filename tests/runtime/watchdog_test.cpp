@@ -30,7 +30,7 @@ Particles moving(uint32_t n, float m, double v, float spacing = 1) {
 Watchdog armed(const Particles &p) {
     Watchdog w;
     Divergence d;
-    EXPECT_TRUE(w.arm(p, kGravity, kDt, &d)) << d.reason;
+    EXPECT_TRUE(w.arm(p, kGravity, kDt, 0, &d)) << d.reason;
     return w;
 }
 
@@ -99,7 +99,7 @@ TEST(Watchdog, AStartOutOfRangeIsRefusedBeforeTheFirstStep) {
     const Particles p = moving(3, 1, 1e30);
     Watchdog w;
     Divergence d;
-    EXPECT_FALSE(w.arm(p, kGravity, kDt, &d));
+    EXPECT_FALSE(w.arm(p, kGravity, kDt, 0, &d));
     EXPECT_NE(d.reason.find("out of range"), std::string::npos) << d.reason;
     EXPECT_EQ(d.step, 0u);
 }
@@ -109,9 +109,21 @@ TEST(Watchdog, AStartThatIsNotFiniteIsRefused) {
     p.px[0] = INFINITY;
     Watchdog w;
     Divergence d;
-    EXPECT_FALSE(w.arm(p, kGravity, kDt, &d));
+    EXPECT_FALSE(w.arm(p, kGravity, kDt, 0, &d));
     EXPECT_EQ(d.reason, "positions are not finite");
     EXPECT_EQ(d.particle, 0u);
+}
+
+// A particle that has fallen freely for a minute has 1.7e5 J against a
+// scale of 10 J: what gravity gives in the time run is no runaway.
+TEST(Watchdog, ALongFreeFallIsNoRunaway) {
+    Particles p = moving(1, 1, 0);
+    const Watchdog w = armed(p);
+    const uint64_t steps = 3600;  // 60 s
+    p.py[0] = float(9.81 * 60 * kDt);  // falling at 589 m/s
+    Divergence d;
+    EXPECT_TRUE(w.check(p, kDt, steps, &d)) << d.reason;
+    EXPECT_FALSE(w.check(p, kDt, 60, &d)) << "the same speed after 1 s is a runaway";
 }
 
 // Without gravity a scene at rest would have no scale at all; its mass
@@ -121,7 +133,7 @@ TEST(Watchdog, AWorldWithoutGravityHasAScaleFromItsSize) {
     Watchdog w;
     Divergence d;
     const float none[3] = {0, 0, 0};
-    ASSERT_TRUE(w.arm(p, none, kDt, &d));
+    ASSERT_TRUE(w.arm(p, none, kDt, 0, &d));
     for (uint32_t i = 0; i < p.size(); ++i) p.py[i] = float(-6 * kDt);  // all at 6 m/s: 288 J
     EXPECT_TRUE(w.check(p, kDt, 1, &d)) << d.reason;
 }
