@@ -19,6 +19,8 @@ add_library(tether_runtime_objects OBJECT
   core/world.cpp
   plugins/plugin_catalog.cpp
   lua/lua_schema.cpp
+  lua/lua_limits.cpp
+  lua/lua_sandbox.cpp
   lua/lua_world.cpp
   lua/lua_module.cpp
   lua/lua_host.cpp
@@ -46,7 +48,7 @@ target_link_libraries(tether_runtime PUBLIC tether_runtime_objects PkgConfig::LU
 # Plugins are opened at run time, so building either image builds them too.
 set(builtin_plugins verlet xpbd stick pin box_world plane)
 
-add_executable(tether cli/main.cpp cli/options.cpp bench/bench_command.cpp cli/shard.cpp cli/junit_report.cpp cli/recorder.cpp cli/progress.cpp
+add_executable(tether cli/main.cpp cli/options.cpp cli/policy_options.cpp bench/bench_command.cpp cli/shard.cpp cli/junit_report.cpp cli/recorder.cpp cli/progress.cpp
   cli/run_command.cpp cli/test_command.cpp cli/plugins_command.cpp)
 add_executable(Tether::tether ALIAS tether)
 target_link_libraries(tether PRIVATE tether_runtime)

@@ -9,6 +9,7 @@
 #include "cli/commands.h"
 #include "cli/json_writer.h"
 #include "cli/options.h"
+#include "cli/policy_options.h"
 
 #include <unistd.h>
 
@@ -30,6 +31,7 @@ struct BenchOptions {
     std::string out = "bench-out";
     std::string problems = (layout::script_library_dir().parent_path() / "bench").string();
     long long shard = 0, shards = 1;
+    lua::ScriptPolicy policy;
 };
 
 struct Row {
@@ -80,7 +82,7 @@ void write_csv(const std::string &path, const std::vector<Row> &rows) {
 
 int bench_command(const Arguments &args) {
     BenchOptions o;
-    const std::vector<Option> options = {
+    std::vector<Option> options = {
         {"--quick", nullptr, "the small sweep (under a minute)", [&](const std::string &, std::string *) { return o.quick = true; }},
         {"--only", "NAME", "run only this problem (repeatable)",
          [&](const std::string &v, std::string *) { return o.only.push_back(v), true; }},
@@ -97,6 +99,7 @@ int bench_command(const Arguments &args) {
              return true;
          }},
     };
+    for (Option &r : policy_options(&o.policy)) options.push_back(std::move(r));
     std::vector<std::string> positional;
     std::string error;
     if (!parse_options(args, options, &positional, &error) || !positional.empty()) {
@@ -116,7 +119,7 @@ int bench_command(const Arguments &args) {
     std::sort(files.begin(), files.end());
     std::vector<bench::ProblemInfo> problems;
     for (const std::string &f : files) {
-        std::vector<bench::ProblemInfo> found = bench::read_problems(catalog, f, o.quick ? "quick" : "full", &error);
+        std::vector<bench::ProblemInfo> found = bench::read_problems(catalog, f, o.quick ? "quick" : "full", &error, o.policy);
         if (!error.empty()) {
             std::cerr << "tether bench: " << error << "\n";
             return 1;
@@ -134,7 +137,7 @@ int bench_command(const Arguments &args) {
         for (const bench::Config &config : p.configs) {
             if (static_cast<long long>(index++ % size_t(o.shards)) != o.shard) continue;
             progress(++done, total / size_t(o.shards) + 1, p.name + " " + describe(config));
-            const bench::RunResult r = bench::run_problem(catalog, p, config);
+            const bench::RunResult r = bench::run_problem(catalog, p, config, o.policy);
             if (!r.failure.empty()) {
                 std::cerr << "\ntether bench: " << p.name << " " << describe(config) << ": " << r.failure << "\n";
                 ++failures;

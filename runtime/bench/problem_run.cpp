@@ -31,7 +31,7 @@ void push_value(lua_State *L, const std::string &v) {
 
 // Runs the file and leaves the list of its problem tables on the stack.
 bool push_problem_list(lua_State *L, const std::string &file, std::string *error) {
-    if (luaL_loadfile(L, file.c_str()) != LUA_OK || lua_pcall(L, 0, 1, 0) != LUA_OK) {
+    if (luaL_loadfilex(L, file.c_str(), lua::chunk_mode(L)) != LUA_OK || lua_pcall(L, 0, 1, 0) != LUA_OK) {
         *error = lua_tostring(L, -1);
         lua_pop(L, 1);
         return false;
@@ -83,8 +83,8 @@ lua::Args world_settings(const Config &config) {
 }
 
 std::vector<ProblemInfo> read_problems(PluginCatalog &catalog, const std::string &file, const std::string &sweep,
-                                       std::string *error) {
-    lua::LuaHost host(catalog, {});
+                                       std::string *error, const lua::ScriptPolicy &policy) {
+    lua::LuaHost host(catalog, {}, policy);
     lua_State *L = host.state();
     std::vector<ProblemInfo> problems;
     if (!push_problem_list(L, file, error)) return problems;
@@ -121,9 +121,10 @@ std::vector<ProblemInfo> read_problems(PluginCatalog &catalog, const std::string
     return problems;
 }
 
-RunResult run_problem(PluginCatalog &catalog, const ProblemInfo &problem, const Config &config) {
+RunResult run_problem(PluginCatalog &catalog, const ProblemInfo &problem, const Config &config,
+                      const lua::ScriptPolicy &policy) {
     RunResult r;
-    lua::LuaHost host(catalog, {});
+    lua::LuaHost host(catalog, {}, policy);
     host.set_world_overrides(world_settings(config));
     lua_State *L = host.state();
     std::string error;

@@ -26,11 +26,13 @@ struct RunResult {
     std::string failure;                  // set when the run raised an error
 };
 
-// Reads the problems a file defines, with the configurations of one sweep ("quick" or "full").
+// Reads the problems a file defines, with the configurations of one sweep
+// ("quick" or "full"). Problem files run under the policy (lua_sandbox.h).
 std::vector<ProblemInfo> read_problems(PluginCatalog &catalog, const std::string &file, const std::string &sweep,
-                                       std::string *error);
+                                       std::string *error, const lua::ScriptPolicy &policy = {});
 
-RunResult run_problem(PluginCatalog &catalog, const ProblemInfo &problem, const Config &config);
+RunResult run_problem(PluginCatalog &catalog, const ProblemInfo &problem, const Config &config,
+                      const lua::ScriptPolicy &policy = {});
 
 // The world settings among a configuration's knobs, applied to every world the problem makes.
 lua::Args world_settings(const Config &config);

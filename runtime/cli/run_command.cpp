@@ -1,6 +1,7 @@
 #include "cli/commands.h"
 #include "cli/json_writer.h"
 #include "cli/options.h"
+#include "cli/policy_options.h"
 #include "cli/progress.h"
 #include "cli/recorder.h"
 #include "lua/lua_host.h"
@@ -24,6 +25,7 @@ struct RunOptions {
     lua::Args world;
     bool profile = false;
     RecordOptions record;
+    lua::ScriptPolicy policy;
 };
 
 struct ProfileRow {
@@ -98,6 +100,7 @@ std::vector<Option> run_options(RunOptions *o) {
          [o](const std::string &, std::string *) { return o->json = true; }},
     };
     for (Option &r : record_options(&o->record)) options.push_back(std::move(r));
+    for (Option &r : policy_options(&o->policy)) options.push_back(std::move(r));
     return options;
 }
 
@@ -168,7 +171,7 @@ int run_command(const Arguments &args) {
         return 2;
     }
     PluginCatalog catalog(PluginCatalog::default_directories());
-    lua::LuaHost host(catalog, o.set);
+    lua::LuaHost host(catalog, o.set, o.policy);
     host.set_world_overrides(o.world);
     World *world = host.run_scene(o.scene, &error);
     if (!world) {
@@ -187,11 +190,15 @@ int run_command(const Arguments &args) {
     long long taken = 0;
     {
         Progress progress(o.steps);
-        while (taken < o.steps && world->step()) {
+        while (taken < o.steps && host.within_limits(&error) && world->step()) {
             ++taken;
             if (recorder.active()) recorder.stepped(*world);
             progress.update(taken);
         }
+    }
+    if (!error.empty()) {
+        std::cerr << "tether run: " << o.scene << ": " << error << " (after " << taken << " steps)\n";
+        return 1;
     }
     const std::chrono::duration<double, std::milli> elapsed = std::chrono::steady_clock::now() - start;
     if (recorder.active() && !recorder.close(*world, &error)) {

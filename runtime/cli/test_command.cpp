@@ -1,6 +1,7 @@
 #include "cli/commands.h"
 #include "cli/junit_report.h"
 #include "cli/options.h"
+#include "cli/policy_options.h"
 #include "cli/shard.h"
 #include "lua/lua_host.h"
 
@@ -20,15 +21,19 @@ struct TestOptions {
     std::vector<std::string> paths;
     std::string junit;
     Shard shard;
+    lua::ScriptPolicy policy{.timeout_seconds = kTestTimeoutSeconds, .max_memory_bytes = kTestMaxMemoryBytes};
 };
 
 std::vector<Option> test_options(TestOptions *o) {
-    return {
+    std::vector<Option> options = {
         {"--junit", "FILE.xml", "also write the results as JUnit XML",
          [o](const std::string &v, std::string *) { return o->junit = v, true; }},
         {"--shard", "I/N", "run only piece I of N deterministic pieces of the files (0 <= I < N)",
          [o](const std::string &v, std::string *why) { return parse_shard(v, &o->shard, why); }},
     };
+    // Defaults here: --timeout 300 (per file) and --max-memory 1024.
+    for (Option &r : policy_options(&o->policy)) options.push_back(std::move(r));
+    return options;
 }
 
 // The *_test.lua files below each directory (sorted), and each file named.
@@ -81,7 +86,7 @@ int test_command(const Arguments &args) {
     int passed = 0, failed = 0;
     for (const std::string &file : files) {
         const auto start = std::chrono::steady_clock::now();
-        lua::LuaHost host(catalog, {});  // a fresh state per file: files don't leak into each other
+        lua::LuaHost host(catalog, {}, o.policy);  // a fresh state per file: files don't leak into each other
         FileReport report{file, host.run_tests(file)};
         report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         for (const lua::CaseResult &c : report.cases) ++(c.passed ? passed : failed);

@@ -21,23 +21,47 @@ void push_args(lua_State *L, const Args &args) {
     }
 }
 
-// Runs the chunk on the stack top with its error turned into "file:line: message".
+// Runs the chunk on the stack top with its error turned into "file:line: message"
+// (and a memory error naming the limit that caused it).
 bool call(lua_State *L, int nargs, int nresults, std::string *error) {
     if (lua_pcall(L, nargs, nresults, 0) == LUA_OK) return true;
     *error = lua_type(L, -1) == LUA_TSTRING ? lua_tostring(L, -1) : "error object is not a string";
+    *error = Limits::of(L)->explain(*error);
     lua_pop(L, 1);
     return false;
 }
 
+// Every call into Lua here is protected; this says so should one not be.
+int panic(lua_State *L) {
+    std::cerr << "tether: unprotected Lua error: " << (lua_tostring(L, -1) ? lua_tostring(L, -1) : "?") << "\n";
+    return 0;  // Lua aborts
+}
+
+// explain(message) for the scene-test runner: memory errors name the limit.
+int explain(lua_State *L) {
+    lua_pushstring(L, Limits::of(L)->explain(luaL_checkstring(L, 1)).c_str());
+    return 1;
+}
+
 }  // namespace
 
-LuaHost::LuaHost(PluginCatalog &catalog, const Args &args) : L_(luaL_newstate()), catalog_(catalog) {
+LuaHost::LuaHost(PluginCatalog &catalog, const Args &args, const ScriptPolicy &policy)
+    : limits_(std::make_unique<Limits>(policy.timeout_seconds, policy.max_memory_bytes)),
+      L_(lua_newstate(&Limits::allocate, limits_.get())), catalog_(catalog) {
+    lua_atpanic(L_, panic);
     luaL_openlibs(L_);
     use_catalog(L_, catalog_);
     luaL_requiref(L_, "tether", luaopen_tether, 0);
     push_args(L_, args);
     lua_setfield(L_, -2, "args");
     lua_pop(L_, 1);
+    apply_sandbox(L_, policy);
+    limits_->start(L_);
+}
+
+bool LuaHost::within_limits(std::string *error) const {
+    *error = limits_->expired();
+    return error->empty();
 }
 
 LuaHost::~LuaHost() { lua_close(L_); }
@@ -54,8 +78,10 @@ World *LuaHost::run_scene(const std::string &path, std::string *error) {
     if (!call(L_, 1, 1, error)) return nullptr;
     lua_setfield(L_, LUA_REGISTRYINDEX, "tether.scene_world");  // keeps it alive
     lua_getfield(L_, LUA_REGISTRYINDEX, "tether.scene_world");
-    World *w = check_world(L_, -1).world.get();
+    auto *scene = static_cast<LuaWorld *>(luaL_testudata(L_, -1, world_type));  // load_scene made sure
+    World *w = scene ? scene->world.get() : nullptr;
     lua_pop(L_, 1);
+    if (!w) *error = path + ": the scene closed its world (called its __gc)";
     return w;
 }
 
@@ -95,14 +121,15 @@ std::vector<CaseResult> LuaHost::run_tests(const std::string &path) {
         !call(L_, 0, 1, &error))
         return file_failed(path, "the test library failed: " + error);
     const int runner = lua_gettop(L_);
-    if (luaL_loadfile(L_, path.c_str()) != LUA_OK || !call(L_, 0, 0, &error)) {
+    if (luaL_loadfilex(L_, path.c_str(), chunk_mode(L_)) != LUA_OK || !call(L_, 0, 0, &error)) {
         if (error.empty()) error = lua_tostring(L_, -1), lua_pop(L_, 1);
         lua_settop(L_, runner - 1);
         return file_failed(path, error);
     }
     lua_pushvalue(L_, runner);
     lua_pushstring(L_, path.c_str());
-    std::vector<CaseResult> results = call(L_, 1, 1, &error) ? read_results(L_) : file_failed(path, error);
+    lua_pushcfunction(L_, explain);
+    std::vector<CaseResult> results = call(L_, 2, 1, &error) ? read_results(L_) : file_failed(path, error);
     lua_settop(L_, runner - 1);
     return results;
 }

@@ -1,11 +1,14 @@
 #pragma once
 // One Lua state with the `tether` module: runs scene scripts and scene tests.
 #include "core/world.h"
+#include "lua/lua_limits.h"
+#include "lua/lua_sandbox.h"
 #include "plugins/plugin_catalog.h"
 
 #include <lua.hpp>
 
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -26,7 +29,10 @@ struct CaseResult {
 
 class LuaHost {
 public:
-    LuaHost(PluginCatalog &catalog, const Args &args);
+    // Scripts run under the policy: sandboxed unless policy.unsafe, within
+    // its time and memory limits (lua_sandbox.h, lua_limits.h); the clock
+    // starts here.
+    LuaHost(PluginCatalog &catalog, const Args &args, const ScriptPolicy &policy = {});
     ~LuaHost();
     LuaHost(const LuaHost &) = delete;
     LuaHost &operator=(const LuaHost &) = delete;
@@ -45,7 +51,12 @@ public:
     // Runs the scene tests in a file, printing one line per case as it ends.
     std::vector<CaseResult> run_tests(const std::string &path);
 
+    // False, with *error set, once the policy's time is up (for loops the
+    // host runs itself, such as tether run's steps).
+    bool within_limits(std::string *error) const;
+
 private:
+    std::unique_ptr<Limits> limits_;  // before L_: its allocator
     lua_State *L_;
     PluginCatalog &catalog_;
 };

@@ -2,6 +2,7 @@
 
 #include "layout/layout.h"
 #include "lua/lua_handles.h"
+#include "lua/lua_sandbox.h"
 
 #include <filesystem>
 #include <new>
@@ -49,9 +50,26 @@ std::string resolve_scene(const std::string &path) {
     return path;
 }
 
+// Scenes loading scenes, deeper than this, are loading themselves: said so,
+// rather than left to end in Lua's bare "C stack overflow".
+constexpr lua_Integer kMaxLoadDepth = 64;
+constexpr const char *load_depth_key = "tether.load_depth";
+
+lua_Integer add_load_depth(lua_State *L, lua_Integer change) {
+    lua_getfield(L, LUA_REGISTRYINDEX, load_depth_key);
+    const lua_Integer depth = lua_tointeger(L, -1) + change;
+    lua_pop(L, 1);
+    lua_pushinteger(L, depth);
+    lua_setfield(L, LUA_REGISTRYINDEX, load_depth_key);
+    return depth;
+}
+
 // tether.load(path [, args]): runs a scene file with tether.args replaced; returns its world.
 int tether_load(lua_State *L) {
     const std::string path = resolve_scene(luaL_checkstring(L, 1));
+    if (add_load_depth(L, 0) >= kMaxLoadDepth)
+        luaL_error(L, "tether.load: %s: scenes load each other more than %d deep (does one load itself?)", path.c_str(),
+                   int(kMaxLoadDepth));
     lua_settop(L, 2);
     if (!lua_isnil(L, 2)) luaL_checktype(L, 2, LUA_TTABLE);
     else lua_newtable(L), lua_replace(L, 2);
@@ -61,7 +79,9 @@ int tether_load(lua_State *L) {
     lua_setfield(L, 3, "args");
     lua_pushcfunction(L, load_scene);
     lua_pushstring(L, path.c_str());
+    add_load_depth(L, 1);
     const int status = lua_pcall(L, 1, 1, 0);
+    add_load_depth(L, -1);
     lua_pushvalue(L, 4);
     lua_setfield(L, 3, "args");
     if (status != LUA_OK) return lua_error(L);
@@ -91,7 +111,7 @@ int load_scene(lua_State *L) {
     lua_settop(L, 1);
     lua_pushnil(L);
     lua_setfield(L, LUA_REGISTRYINDEX, "tether.last_world");
-    if (luaL_loadfile(L, path) != LUA_OK) lua_error(L);
+    if (luaL_loadfilex(L, path, chunk_mode(L)) != LUA_OK) lua_error(L);
     lua_call(L, 0, 1);
     if (!luaL_testudata(L, -1, world_type)) {
         lua_pop(L, 1);

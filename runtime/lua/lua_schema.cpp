@@ -7,21 +7,31 @@
 
 namespace tether::lua {
 
-std::string describe_value(lua_State *L, int index) {
+namespace {
+
+// Tables nest to this depth in messages, then read "{...}": a table that
+// contains itself would otherwise recurse until the C stack overflows.
+constexpr int kDescribeDepth = 2;
+
+std::string describe_nested(lua_State *L, int index, int depth) {
     index = lua_absindex(L, index);
     std::string s;
     if (lua_type(L, index) == LUA_TTABLE && lua_rawlen(L, index) <= 4) {  // a short list: {0, nan, 1}
+        if (depth >= kDescribeDepth) return "{...}";
         const lua_Integer n = lua_Integer(lua_rawlen(L, index));
         s = "{";
+        // Raw reads: describing a value must not run its metamethods.
         for (lua_Integer k = 1; k <= n; ++k) {
-            lua_geti(L, index, k);
-            s += (k > 1 ? ", " : "") + describe_value(L, -1);
+            lua_rawgeti(L, index, k);
+            s += (k > 1 ? ", " : "") + describe_nested(L, -1, depth + 1);
             lua_pop(L, 1);
         }
         if (n == 0)
             for (const char *key : {"x", "y", "z"}) {
-                lua_getfield(L, index, key);
-                if (!lua_isnil(L, -1)) s += std::string(s.size() > 1 ? ", " : "") + key + " = " + describe_value(L, -1);
+                lua_pushstring(L, key);
+                lua_rawget(L, index);
+                if (!lua_isnil(L, -1))
+                    s += std::string(s.size() > 1 ? ", " : "") + key + " = " + describe_nested(L, -1, depth + 1);
                 lua_pop(L, 1);
             }
         return s + "}";
@@ -35,6 +45,10 @@ std::string describe_value(lua_State *L, int index) {
     }
     return s;
 }
+
+}  // namespace
+
+std::string describe_value(lua_State *L, int index) { return describe_nested(L, index, 0); }
 
 void write_defaults(const tether_param *params, uint32_t count, std::byte *record) {
     for (uint32_t i = 0; i < count; ++i) {

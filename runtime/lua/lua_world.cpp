@@ -1,5 +1,6 @@
 // tether.world{...} and the methods of a world, one small function each.
 #include "lua/lua_handles.h"
+#include "lua/lua_limits.h"
 #include "lua/lua_schema.h"
 
 #include <cmath>
@@ -54,8 +55,11 @@ ParticleHandle *to_handle(lua_State *L, int index, const char *type) {
     return static_cast<ParticleHandle *>(luaL_testudata(L, index, type));
 }
 
+// Frees the World but leaves the userdata a valid, empty LuaWorld: a script
+// can call __gc itself (getmetatable(w).__gc(w)), and a later use of the
+// world, or the collector's own call, must find it closed, not freed.
 int world_gc(lua_State *L) {
-    static_cast<LuaWorld *>(luaL_checkudata(L, 1, world_type))->~LuaWorld();
+    static_cast<LuaWorld *>(luaL_checkudata(L, 1, world_type))->world.reset();
     return 0;
 }
 
@@ -179,8 +183,10 @@ int w_step(lua_State *L) {
     LuaWorld &w = check_world(L, 1);
     const lua_Integer n = luaL_optinteger(L, 2, 1);
     if (n < 0) luaL_error(L, "w:step: step count = %d: must be ≥ 0", int(n));
-    for (lua_Integer i = 0; i < n; ++i)
+    for (lua_Integer i = 0; i < n; ++i) {
+        Limits::check(L);  // a long run of steps is C code the time limit's hook cannot see
         if (!w.world->step()) luaL_error(L, "w:step: the world %s", w.world->divergence_message().c_str());
+    }
     return 0;
 }
 
@@ -360,7 +366,9 @@ constexpr luaL_Reg world_methods[] = {
 }  // namespace
 
 LuaWorld &check_world(lua_State *L, int index) {
-    return *static_cast<LuaWorld *>(luaL_checkudata(L, index, world_type));
+    auto &w = *static_cast<LuaWorld *>(luaL_checkudata(L, index, world_type));
+    if (!w.world) luaL_argerror(L, index, "the world is closed: its __gc has run");
+    return w;
 }
 
 uint32_t check_particle(lua_State *L, int index, const LuaWorld &w, const char *what) {

@@ -85,12 +85,15 @@ end
 
 -- Runs the cases, printing a line for each as it ends; returns their
 -- results { name =, ok =, message =, ms = } in order (a result without a
--- name is about the file itself).
-return function(file)
+-- name is about the file itself). explain(message) is the host's: it names
+-- the memory limit in a memory error (which Lua raises without calling a
+-- message handler).
+return function(file, explain)
   local results = {}
   for _, case in ipairs(cases) do
     local start = os.clock()
     local ok, message = xpcall(case.fn, function(m) return tostring(m) end)
+    if not ok then message = explain(tostring(message)) end
     local ms = (os.clock() - start) * 1000
     if ok then
       print(string.format("ok    %s: %s (%.0f ms)", file, case.name, ms))

@@ -13,6 +13,13 @@ local function here(message)
   return message
 end
 
+-- The line it is called from, read off an error's position: scene scripts
+-- have no debug library. (Levels: 1 pcall, 2 this function, 3 its caller.)
+local function caller_line()
+  local _, message = pcall(error, "", 3)
+  return tonumber(message:match(":(%d+):"))
+end
+
 local function world_and_particles()
   local w = tether.world {}
   return w, w:particle { pos = { 0, 0, 0 } }, w:particle { pos = { 1, 0, 0 } }
@@ -20,10 +27,10 @@ end
 
 test("the message names the line of the bad call", function()
   local w = tether.world {}
-  local line = debug.getinfo(1, "l").currentline + 1
+  local line = caller_line() + 1
   local message = expect_error(function() w:particle { pos = { 0, 0, 0 }, mass = -1 } end)
   expect(message:find("bad_input_test.lua:" .. line .. ":", 1, true) ~= nil, message):is_true()
-  line = debug.getinfo(1, "l").currentline + 1
+  line = caller_line() + 1
   message = expect_error(function() cloth.grid(w, { nx = 1 }) end)
   expect(message:find("bad_input_test.lua:" .. line .. ":", 1, true) ~= nil, message):is_true()
 end)

@@ -47,6 +47,19 @@ class StockInterpreter(unittest.TestCase):
             self.assertIn("project(Tether VERSION %s " % self.out["version"], f.read())
 
 
+class NotSandboxed(unittest.TestCase):
+    def test_the_stock_interpreter_keeps_its_whole_standard_library(self):
+        # The sandbox is the tether command's; lua5.4 is the user's own interpreter.
+        script = ('local tether = require "tether"\n'
+                  'assert(os.execute("true") and io.popen and package.loadlib and debug.getinfo(1))\n'
+                  'assert(load(string.dump(function() return 1 end))() == 1)\n'
+                  'local w = tether.world {}\nw:particle { pos = { 0, 0, 0 } }\nw:step(2)\nprint("whole")\n')
+        env = dict(os.environ, LUA_CPATH=os.path.join(os.path.dirname(MODULE), "?.so") + ";;")
+        run = subprocess.run([LUA, "-e", script], env=env, capture_output=True, text=True)
+        self.assertEqual(run.returncode, 0, run.stderr)
+        self.assertEqual(run.stdout, "whole\n")
+
+
 class ModuleErrors(unittest.TestCase):
     def test_a_script_error_is_reported_by_lua_not_a_crash(self):
         script = os.path.join(os.environ.get("TMPDIR", "/tmp"), "tether_module_error_%d.lua" % os.getpid())
