@@ -50,6 +50,7 @@ PluginCatalog::PluginCatalog(std::vector<fs::path> directories) : directories_(s
         for (const auto &entry : fs::directory_iterator(dir, ec))
             if (entry.path().extension() == ".kinds") manifests.push_back(entry.path());
         std::sort(manifests.begin(), manifests.end());
+        std::map<std::string, const PluginFile *> listed_here;
         for (const fs::path &manifest : manifests) {
             auto plugin = std::make_unique<PluginFile>();
             plugin->name = manifest.stem().string();
@@ -59,7 +60,16 @@ PluginCatalog::PluginCatalog(std::vector<fs::path> directories) : directories_(s
                 line.erase(std::remove_if(line.begin(), line.end(), ::isspace), line.end());
                 if (!line.empty()) plugin->manifest_kinds.push_back(line);
             }
-            for (const std::string &kind : plugin->manifest_kinds) by_kind_.try_emplace(kind, plugin.get());
+            for (const std::string &kind : plugin->manifest_kinds) {
+                // Two plugins of one directory claiming a kind cannot be told
+                // apart by order (a later directory's would be shadowed).
+                const auto [first, fresh] = listed_here.try_emplace(kind, plugin.get());
+                if (!fresh && by_kind_.at(kind) == first->second)
+                    ambiguous_[kind] = "kind '" + kind + "' is listed by two plugins in " + dir.string() + " (" +
+                                       first->second->name + ".kinds and " + plugin->name +
+                                       ".kinds): which to load is ambiguous; remove one or move it to another directory";
+                by_kind_.try_emplace(kind, plugin.get());
+            }
             plugins_.push_back(std::move(plugin));
         }
     }
@@ -86,6 +96,10 @@ std::vector<fs::path> PluginCatalog::default_directories() {
 }
 
 const Kind *PluginCatalog::find(const std::string &kind, std::string *error) {
+    if (auto a = ambiguous_.find(kind); a != ambiguous_.end()) {
+        *error = a->second;
+        return nullptr;
+    }
     auto it = by_kind_.find(kind);
     if (it != by_kind_.end()) {
         PluginFile &plugin = *it->second;

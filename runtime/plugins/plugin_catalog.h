@@ -4,6 +4,7 @@
 // up reads text files only: a library is opened when a scene first names one
 // of its kinds, and checked then (ABI version, entry points, kinds and schemas
 // against its manifest). A refused library stays refused, with its reason.
+// A kind two plugins of the same directory list is refused as ambiguous.
 #include <tether/plugin.h>
 
 #include <filesystem>
@@ -75,6 +76,7 @@ private:
     std::vector<std::filesystem::path> directories_;
     std::vector<std::unique_ptr<PluginFile>> plugins_;
     std::map<std::string, PluginFile *> by_kind_;
+    std::map<std::string, std::string> ambiguous_;  // kind → why it cannot be found
 };
 
 }  // namespace tether

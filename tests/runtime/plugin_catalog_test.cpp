@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstddef>
+
 using tether::PluginCatalog;
 
 namespace {
@@ -69,6 +71,40 @@ TEST(PluginCatalog, RefusesInvalidSchema) {
     const std::string error = refusal("bad_schema_kind");
     EXPECT_NE(error.find("bad_schema.so"), std::string::npos) << error;
     EXPECT_NE(error.find("parameter 1 'k': offset 64 does not fit the 8-byte record"), std::string::npos) << error;
+}
+
+// Every way a kind's schema can be unsound is refused when the plugin is
+// opened, with the plugin's path and what is wrong with which parameter.
+TEST(PluginCatalog, RefusesEachKindOfUnsoundSchema) {
+    const std::pair<std::string, std::string> cases[] = {
+        {"bad_param_name", "parameter 1 'Stiff-ness': invalid name"},
+        {"param_twice", "parameter 1 'a': declared twice"},
+        {"bad_range", "parameter 1 'k': min > max"},
+        {"reserved_group", "parameter 1 'group': 'group' is reserved for the host"},
+        {"bad_type", "parameter 1 'k': unknown type"},
+        {"no_doc", "parameter 1 'k': no doc line"},
+        {"old_header", "is smaller than " + std::to_string(offsetof(tether_constraint_kind, residual)) +
+                           " (built against another header?)"},
+        {"no_project", "constraint kind 'no_project_kind' has no project()"},
+    };
+    for (const auto &[plugin, why] : cases) {
+        SCOPED_TRACE(plugin);
+        const std::string error = refusal(plugin + "_kind");
+        EXPECT_NE(error.find(plugin + ".so: "), std::string::npos) << error;
+        EXPECT_NE(error.find(why), std::string::npos) << error;
+    }
+}
+
+// Two plugins of one directory both listing a kind: neither is opened.
+TEST(PluginCatalog, RefusesAKindTwoPluginsOfOneDirectoryList) {
+    PluginCatalog catalog({TEST_PLUGIN_DIR});
+    std::string error;
+    EXPECT_EQ(catalog.find("twin_kind", &error), nullptr);
+    EXPECT_NE(error.find(std::string("kind 'twin_kind' is listed by two plugins in ") + TEST_PLUGIN_DIR +
+                         " (twin_a.kinds and twin_b.kinds)"),
+              std::string::npos)
+        << error;
+    EXPECT_TRUE(catalog.loaded().empty());
 }
 
 TEST(PluginCatalog, RefusesKindsThatDisagreeWithManifest) {
