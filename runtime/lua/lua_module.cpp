@@ -84,7 +84,13 @@ int tether_load(lua_State *L) {
     add_load_depth(L, -1);
     lua_pushvalue(L, 4);
     lua_setfield(L, 3, "args");
-    if (status != LUA_OK) return lua_error(L);
+    if (status != LUA_OK) {  // "caller.lua:7: tether.load: <the scene's own message>"
+        luaL_where(L, 1);
+        lua_pushliteral(L, "tether.load: ");
+        lua_rotate(L, -3, -1);
+        lua_concat(L, 3);
+        return lua_error(L);
+    }
     return 1;
 }
 

@@ -63,9 +63,11 @@ int world_gc(lua_State *L) {
     return 0;
 }
 
+// Also for a closed world: error messages describe values with it.
 int world_tostring(lua_State *L) {
-    LuaWorld &w = check_world(L, 1);
-    lua_pushfstring(L, "tether.world#%d (%d particles)", int(w.serial), int(w.world->particles().size()));
+    auto &w = *static_cast<LuaWorld *>(luaL_checkudata(L, 1, world_type));
+    if (!w.world) lua_pushfstring(L, "tether.world#%d (closed)", int(w.serial));
+    else lua_pushfstring(L, "tether.world#%d (%d particles)", int(w.serial), int(w.world->particles().size()));
     return 1;
 }
 
@@ -200,8 +202,11 @@ int w_pos(lua_State *L) {
     return 3;
 }
 
+// Coordinates as w:particle takes them: finite and within ±1e30, so that the
+// float they are stored in stays finite (1e300 is finite only as a double).
 void check_coordinates(lua_State *L, const char *what, double v[3]) {
     static const char *names[3] = {"x", "y", "z"};
+    constexpr double kLimit = 1e30;
     for (int k = 0; k < 3; ++k) {
         if (lua_type(L, 3 + k) != LUA_TNUMBER) {
             const std::string s = describe_value(L, 3 + k);
@@ -209,6 +214,11 @@ void check_coordinates(lua_State *L, const char *what, double v[3]) {
         }
         v[k] = lua_tonumber(L, 3 + k);
         if (!std::isfinite(v[k])) luaL_error(L, "%s: %s = %f: must be finite", what, names[k], v[k]);
+        if (std::fabs(v[k]) > kLimit) {
+            char text[32];  // lua_pushfstring knows no %g
+            std::snprintf(text, sizeof text, "%g", v[k]);
+            luaL_error(L, "%s: %s = %s: must be in [-1e+30, 1e+30]", what, names[k], text);
+        }
     }
 }
 

@@ -2,7 +2,7 @@
 # by parsing it (JSON, JUnit XML, CSV), sharding, the progress line.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
-foreach(script plugins_json_test junit_shard_test record_test sandbox_test)
+foreach(script plugins_json_test junit_shard_test record_test sandbox_test bad_scene_test)
   add_test(NAME cli/${script} COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/${script}.py
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   set_tests_properties(cli/${script} PROPERTIES ENVIRONMENT

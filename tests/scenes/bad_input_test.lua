@@ -80,6 +80,9 @@ test("set_pos and set_vel refuse NaN and infinite coordinates", function()
   here(expect_error(function() w:set_pos(a, 0, math.huge, 0) end, "w:set_pos: y = "))
   here(expect_error(function() w:set_vel(a, 0, 0, -math.huge) end, "w:set_vel: z = "))
   here(expect_error(function() w:set_pos(a, 0, "up", 0) end, "w:set_pos: y = \"up\": expected a number"))
+  -- Finite as a double, infinite as the float it would be stored in.
+  here(expect_error(function() w:set_pos(a, 1e300, 0, 0) end, "w:set_pos: x = 1e+300: must be in [-1e+30, 1e+30]"))
+  here(expect_error(function() w:set_vel(a, 0, -1e31, 0) end, "w:set_vel: y = -1e+31: must be in [-1e+30, 1e+30]"))
   local x, y, z = w:pos(a)  -- a refused move changes nothing
   expect(x):eq(0); expect(y):eq(0); expect(z):eq(0)
 end)
@@ -119,12 +122,9 @@ test("iterations and step counts must be whole and in range", function()
   here(expect_error(function() w:group { iterations = 0 } end, "w:group: parameter 'iterations' = 0"))
   here(expect_error(function() w:step(-1) end, "w:step: step count = -1: must be"))
   here(expect_error(function() w:step(1.5) end, "number has no integer representation"))
-  -- Runtime bug (reported): a fractional iterations count is refused, but the
-  -- message is lost — check_whole() passes "%g" to luaL_error, which raises
-  -- "invalid option '%g' to 'lua_pushfstring'" without file, line or key.
-  -- When fixed, tighten both to here(expect_error(..., "parameter 'iterations' = 2.5")).
-  expect_error(function() tether.world { iterations = 2.5 } end)
-  expect_error(function() w:group { iterations = 2.5 } end)
+  here(expect_error(function() tether.world { iterations = 2.5 } end,
+    "tether.world: parameter 'iterations' = 2.5: must be a whole number"))
+  here(expect_error(function() w:group { iterations = 2.5 } end, "w:group: parameter 'iterations' = 2.5: must be a whole number"))
   expect(w:stats().steps, "refused steps ran nothing"):eq(0)
 end)
 
