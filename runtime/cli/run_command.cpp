@@ -115,7 +115,9 @@ bool parse(const Arguments &args, RunOptions *o, std::string *error) {
     return true;
 }
 
-void print_json(const RunOptions &o, const std::string &divergence, const std::vector<ProfileRow> &profile, const WorldSettings &settings, const Stats &s, const std::vector<std::string> &plugins, double ms_per_step) {
+void print_json(const RunOptions &o, const std::string &divergence, const std::vector<ProfileRow> &profile,
+                const WorldSettings &settings, const Stats &s, const std::vector<std::string> &plugins,
+                double ms_per_step, const std::string &state_hash) {
     JsonWriter j;
     j.begin().key("scene").value(o.scene).key("steps").value(s.steps).key("particles").value(s.particles);
     j.key("constraints").begin();
@@ -135,6 +137,7 @@ void print_json(const RunOptions &o, const std::string &divergence, const std::v
     for (const auto &[name, n] : s.counters) j.key(name).value((unsigned long long)n);
     j.end();
     j.key("contacts").value(s.contacts).key("max_penetration").value(s.max_penetration);
+    j.key("state_hash").value(state_hash);
     j.key("diverged");
     if (divergence.empty()) j.raw_null();
     else j.value(divergence);
@@ -218,7 +221,11 @@ int run_command(const Arguments &args) {
     }
     const std::string divergence = world->divergence_message();
     if (!divergence.empty()) std::cerr << "tether run: " << o.scene << ": " << divergence << "\n";
-    if (o.json) print_json(o, divergence, profile, world->settings(), s, catalog.loaded(), ms_per_step);
+    if (o.json) {
+        char hash[17];  // as w:state_hash() writes it
+        std::snprintf(hash, sizeof hash, "%016llx", (unsigned long long)world->state_hash());
+        print_json(o, divergence, profile, world->settings(), s, catalog.loaded(), ms_per_step, hash);
+    }
     else print_summary(o, s, catalog.loaded(), ms_per_step);
     return s.has_nan || !divergence.empty() ? 1 : 0;
 }
