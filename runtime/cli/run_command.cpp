@@ -1,6 +1,7 @@
 #include "cli/commands.h"
 #include "cli/json_writer.h"
 #include "cli/options.h"
+#include "cli/policy_options.h"
 #include "cli/progress.h"
 #include "cli/recorder.h"
 #include "cli/run_pictures.h"
@@ -27,6 +28,7 @@ struct RunOptions {
     bool profile = false;
     RecordOptions record;
     PictureOptions pictures;
+    lua::ScriptPolicy policy;
 };
 
 struct ProfileRow {
@@ -102,6 +104,7 @@ std::vector<Option> run_options(RunOptions *o) {
     };
     for (Option &r : record_options(&o->record)) options.push_back(std::move(r));
     for (Option &p : picture_options(&o->pictures)) options.push_back(std::move(p));
+    for (Option &r : policy_options(&o->policy)) options.push_back(std::move(r));
     return options;
 }
 
@@ -116,7 +119,9 @@ bool parse(const Arguments &args, RunOptions *o, std::string *error) {
     return true;
 }
 
-void print_json(const RunOptions &o, const std::string &divergence, const std::vector<ProfileRow> &profile, const WorldSettings &settings, const Stats &s, const std::vector<std::string> &plugins, double ms_per_step) {
+void print_json(const RunOptions &o, const std::string &divergence, const std::vector<ProfileRow> &profile,
+                const WorldSettings &settings, const Stats &s, const std::vector<std::string> &plugins,
+                double ms_per_step, const std::string &state_hash) {
     JsonWriter j;
     j.begin().key("scene").value(o.scene).key("steps").value(s.steps).key("particles").value(s.particles);
     j.key("constraints").begin();
@@ -138,6 +143,7 @@ void print_json(const RunOptions &o, const std::string &divergence, const std::v
     j.key("contacts").value(s.contacts).key("max_penetration").value(s.max_penetration);
     j.key("islands").value(s.islands).key("sleeping_islands").value(s.sleeping_islands);
     j.key("island_steps_skipped").value((unsigned long long)s.island_steps_skipped);
+    j.key("state_hash").value(state_hash);
     j.key("diverged");
     if (divergence.empty()) j.raw_null();
     else j.value(divergence);
@@ -175,7 +181,7 @@ int run_command(const Arguments &args) {
         return 2;
     }
     PluginCatalog catalog(PluginCatalog::default_directories());
-    lua::LuaHost host(catalog, o.set);
+    lua::LuaHost host(catalog, o.set, o.policy);
     host.set_world_overrides(o.world);
     World *world = host.run_scene(o.scene, &error);
     if (!world) {
@@ -200,6 +206,10 @@ int run_command(const Arguments &args) {
         while (running && taken < o.steps) {
             const long long n = pictures.steps_to_next_stop(taken);
             for (long long i = 0; i < n; ++i) {
+                if (!host.within_limits(&error)) {  // --timeout or --max-memory
+                    running = false;
+                    break;
+                }
                 const auto start = std::chrono::steady_clock::now();
                 running = world->step();
                 elapsed += std::chrono::steady_clock::now() - start;
@@ -210,6 +220,10 @@ int run_command(const Arguments &args) {
             }
             pictures.stopped(*world, taken);
         }
+    }
+    if (!error.empty()) {
+        std::cerr << "tether run: " << o.scene << ": " << error << " (after " << taken << " steps)\n";
+        return 1;
     }
     if (recorder.active() && !recorder.close(*world, &error)) {
         std::cerr << "tether run: " << error << "\n";
@@ -233,7 +247,11 @@ int run_command(const Arguments &args) {
     }
     const std::string divergence = world->divergence_message();
     if (!divergence.empty()) std::cerr << "tether run: " << o.scene << ": " << divergence << "\n";
-    if (o.json) print_json(o, divergence, profile, world->settings(), s, catalog.loaded(), ms_per_step);
+    if (o.json) {
+        char hash[17];  // as w:state_hash() writes it
+        std::snprintf(hash, sizeof hash, "%016llx", (unsigned long long)world->state_hash());
+        print_json(o, divergence, profile, world->settings(), s, catalog.loaded(), ms_per_step, hash);
+    }
     else print_summary(o, s, catalog.loaded(), ms_per_step);
     return s.has_nan || !divergence.empty() ? 1 : 0;
 }

@@ -31,6 +31,7 @@ World::~World() {
 
 uint32_t World::add_particle(const float pos[3], float inverse_mass) {
     islands_dirty_ = true;
+    state_edited();
     return particles_.add(pos[0], pos[1], pos[2], inverse_mass);
 }
 
@@ -88,6 +89,7 @@ uint32_t World::add_constraint(const tether_constraint_kind *kind, const void *r
     // Islands change: wake them all (masses back) and regroup at the next step.
     if (islands_.wake_all(particles_)) refresh_inert();
     islands_dirty_ = true;
+    state_edited();
     const bool inert = std::all_of(particles.begin(), particles.end(),
                                    [&](uint32_t i) { return particles_.inv_mass[i] == 0; });
     return batch_for(kind).add(record, particles, group, inert);
@@ -106,9 +108,13 @@ void *World::collider_record(const tether_collider_kind *kind, uint32_t id) {
     return find_batch(colliders_, kind)->items.data() + size_t(id) * kind->item_size;
 }
 
-void World::collider_changed(const tether_collider_kind *kind) { find_batch(colliders_, kind)->dirty = true; }
+void World::collider_changed(const tether_collider_kind *kind) {
+    state_edited();
+    find_batch(colliders_, kind)->dirty = true;
+}
 
 uint32_t World::add_collider(const tether_collider_kind *kind, const void *record) {
+    state_edited();
     ColliderBatch *it = find_batch(colliders_, kind);
     if (!it) it = &colliders_.emplace_back(ColliderBatch{kind, {}, 0});
     const auto *bytes = static_cast<const std::byte *>(record);
@@ -154,8 +160,11 @@ const tether_host World::host_calls_ = {&World::host_detect, &World::host_relax}
 bool World::step() {
     if (divergence_) return false;
     prepare();
-    if (settings_.watchdog && !watchdog_.armed()) watchdog_.arm(particles_, settings_.gravity, settings_.dt);
     view_ = particles_.view();
+    if (settings_.watchdog && !watchdog_.armed()) {
+        Divergence d;
+        if (!watchdog_.arm(particles_, settings_.gravity, settings_.dt, steps_, &d)) return stop(d);
+    }
     tether_step s{};
     s.dt = settings_.dt;
     std::copy(std::begin(settings_.gravity), std::end(settings_.gravity), s.gravity);
@@ -174,19 +183,21 @@ bool World::step() {
     if (settings_.watchdog) {
         StageTimer timer(profile_.get(), &watchdog_, "watchdog", "");
         Divergence d;
-        if (!watchdog_.check(particles_, settings_.dt, steps_, &d)) {
-            divergence_ = d;
-            double worst = -1;
-            for (ConstraintBatch &b : constraints_) {
-                if (!b.kind()->residual || b.active() == 0) continue;
-                double sum = 0, max = 0;
-                b.kind()->residual(&view_, b.items(), b.active(), &sum, &max);
-                if (!(max <= worst)) worst = max, divergence_kind_ = b.kind()->name;  // NaN counts as worst
-            }
-            return false;
-        }
+        if (!watchdog_.check(particles_, settings_.dt, steps_, &d)) return stop(d);
     }
     return true;
+}
+
+bool World::stop(const Divergence &d) {
+    divergence_ = d;
+    double worst = -1;
+    for (ConstraintBatch &b : constraints_) {
+        if (!b.kind()->residual || b.active() == 0) continue;
+        double sum = 0, max = 0;
+        b.kind()->residual(&view_, b.items(), b.active(), &sum, &max);
+        if (!(max <= worst)) worst = max, divergence_kind_ = b.kind()->name;  // NaN counts as worst
+    }
+    return false;
 }
 
 std::string World::divergence_message() const {

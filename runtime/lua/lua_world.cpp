@@ -1,5 +1,6 @@
 // tether.world{...} and the methods of a world, one small function each.
 #include "lua/lua_handles.h"
+#include "lua/lua_limits.h"
 #include "lua/lua_schema.h"
 
 #include <cmath>
@@ -63,14 +64,19 @@ ParticleHandle *to_handle(lua_State *L, int index, const char *type) {
     return static_cast<ParticleHandle *>(luaL_testudata(L, index, type));
 }
 
+// Frees the World but leaves the userdata a valid, empty LuaWorld: a script
+// can call __gc itself (getmetatable(w).__gc(w)), and a later use of the
+// world, or the collector's own call, must find it closed, not freed.
 int world_gc(lua_State *L) {
-    static_cast<LuaWorld *>(luaL_checkudata(L, 1, world_type))->~LuaWorld();
+    static_cast<LuaWorld *>(luaL_checkudata(L, 1, world_type))->world.reset();
     return 0;
 }
 
+// Also for a closed world: error messages describe values with it.
 int world_tostring(lua_State *L) {
-    LuaWorld &w = check_world(L, 1);
-    lua_pushfstring(L, "tether.world#%d (%d particles)", int(w.serial), int(w.world->particles().size()));
+    auto &w = *static_cast<LuaWorld *>(luaL_checkudata(L, 1, world_type));
+    if (!w.world) lua_pushfstring(L, "tether.world#%d (closed)", int(w.serial));
+    else lua_pushfstring(L, "tether.world#%d (%d particles)", int(w.serial), int(w.world->particles().size()));
     return 1;
 }
 
@@ -182,6 +188,8 @@ int w_set(lua_State *L) {
     if (kind->collider()) {
         w.world->collider_changed(kind->collider());
         w.world->wake_all();
+    } else {
+        w.world->state_edited();
     }
     for (uint32_t k = 0; k < kind->param_count(); ++k)  // a moved pin wakes what it holds
         if (kind->params()[k].type == TETHER_PARTICLE) {
@@ -196,8 +204,10 @@ int w_step(lua_State *L) {
     LuaWorld &w = check_world(L, 1);
     const lua_Integer n = luaL_optinteger(L, 2, 1);
     if (n < 0) luaL_error(L, "w:step: step count = %d: must be ≥ 0", int(n));
-    for (lua_Integer i = 0; i < n; ++i)
+    for (lua_Integer i = 0; i < n; ++i) {
+        Limits::check(L);  // a long run of steps is C code the time limit's hook cannot see
         if (!w.world->step()) luaL_error(L, "w:step: the world %s", w.world->divergence_message().c_str());
+    }
     return 0;
 }
 
@@ -211,8 +221,11 @@ int w_pos(lua_State *L) {
     return 3;
 }
 
+// Coordinates as w:particle takes them: finite and within ±1e30, so that the
+// float they are stored in stays finite (1e300 is finite only as a double).
 void check_coordinates(lua_State *L, const char *what, double v[3]) {
     static const char *names[3] = {"x", "y", "z"};
+    constexpr double kLimit = 1e30;
     for (int k = 0; k < 3; ++k) {
         if (lua_type(L, 3 + k) != LUA_TNUMBER) {
             const std::string s = describe_value(L, 3 + k);
@@ -220,6 +233,11 @@ void check_coordinates(lua_State *L, const char *what, double v[3]) {
         }
         v[k] = lua_tonumber(L, 3 + k);
         if (!std::isfinite(v[k])) luaL_error(L, "%s: %s = %f: must be finite", what, names[k], v[k]);
+        if (std::fabs(v[k]) > kLimit) {
+            char text[32];  // lua_pushfstring knows no %g
+            std::snprintf(text, sizeof text, "%g", v[k]);
+            luaL_error(L, "%s: %s = %s: must be in [-1e+30, 1e+30]", what, names[k], text);
+        }
     }
 }
 
@@ -232,6 +250,7 @@ int w_set_pos(lua_State *L) {
     w.world->wake(i);
     Particles &p = w.world->particles();
     p.x[i] = float(v[0]), p.y[i] = float(v[1]), p.z[i] = float(v[2]);
+    w.world->state_edited();
     return 0;
 }
 
@@ -256,6 +275,7 @@ int w_set_vel(lua_State *L) {
     Particles &p = w.world->particles();
     const double dt = w.world->settings().dt;
     p.px[i] = float(p.x[i] - v[0] * dt), p.py[i] = float(p.y[i] - v[1] * dt), p.pz[i] = float(p.z[i] - v[2] * dt);
+    w.world->state_edited();
     return 0;
 }
 
@@ -383,7 +403,9 @@ constexpr luaL_Reg world_methods[] = {
 }  // namespace
 
 LuaWorld &check_world(lua_State *L, int index) {
-    return *static_cast<LuaWorld *>(luaL_checkudata(L, index, world_type));
+    auto &w = *static_cast<LuaWorld *>(luaL_checkudata(L, index, world_type));
+    if (!w.world) luaL_argerror(L, index, "the world is closed: its __gc has run");
+    return w;
 }
 
 uint32_t check_particle(lua_State *L, int index, const LuaWorld &w, const char *what) {

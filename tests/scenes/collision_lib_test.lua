@@ -2,6 +2,13 @@
 -- shipped meshes and names file, line and reason for a bad one; collision.*
 -- and hull_vertex refuse bad input with the caller's line, the option and
 -- the value; w:stats() reads contacts back.
+-- Scratch files go below the working directory: the only place a
+-- sandboxed scene test may write (os.tmpname is not available to it).
+local scratch_count = 0
+local function scratch_path()
+  scratch_count = scratch_count + 1
+  return string.format(".collision_lib_test_%d_%d.tmp", os.time(), scratch_count)
+end
 local body = require "body"
 local collision = require "collision"
 
@@ -17,7 +24,7 @@ end)
 
 test("tether.load_obj names the file, the line and the reason", function()
   expect_error(function() tether.load_obj("no/such.obj") end, "tether.load_obj: no/such.obj: cannot open")
-  local path = os.tmpname()
+  local path = scratch_path()
   local f = assert(io.open(path, "w"))
   f:write("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 7\n")
   f:close()
