@@ -48,7 +48,8 @@ bool FrameRenderer::render(int width, int height, const std::function<void()> &d
     ImGui::Render();
     const ImVec4 bg = ImGui::ColorConvertU32ToFloat4(kBackground);
     glClearColor(bg.x, bg.y, bg.z, bg.w);
-    glClear(GL_COLOR_BUFFER_BIT);
+    // Depth for every scene pass at once: each draws in a viewport of its own.
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     *out = gl_->read();
     return true;

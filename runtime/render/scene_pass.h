@@ -4,6 +4,8 @@
 // round markers lifted toward the eye, so a dot stays in front of the lines
 // that meet at it. It joins an ImGui frame as a callback command in a draw
 // list, so the inspector and captions are drawn over it in the same frame.
+// The frame clears depth once, so the passes of a frame must have viewports
+// that do not overlap (a film strip's frames do not).
 // A GL_LINES vertex pair per stick took about half the CPU time of ImGui's
 // quads for the same 48,641 sticks (snapshot_bench), and gives depth.
 #include "render/scene_mesh.h"
