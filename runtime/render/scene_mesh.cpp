@@ -10,6 +10,7 @@ namespace {
 constexpr uint32_t kParticle = 0xffd2c4beu;   // (190, 196, 210)
 constexpr uint32_t kImmovable = 0xff4646ebu;  // (235, 70, 70)
 constexpr float kParticleSize = 2, kMarkerSize = 7;
+constexpr double kCrowded = 8 * 8;  // pixels of view per movable particle below which none is drawn
 
 bool finite(const std::array<float, 3> &p) {
     return std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]);
@@ -70,6 +71,9 @@ SceneMesh build_scene_mesh(const SceneCapture &scene, const Camera &camera, cons
         farthest = std::max(farthest, view.to_camera(p.data())[2]);
         return true;
     };
+    mesh.surfaces.reserve(3 * scene.triangles.size());
+    mesh.lines.reserve(2 * scene.lines.size());
+    mesh.particles.reserve(scene.particles.size());
     for (const SceneCapture::Triangle &t : scene.triangles) {
         if (!seen(t.a) || !seen(t.b) || !seen(t.c)) continue;
         for (const auto &p : {t.a, t.b, t.c}) mesh.surfaces.push_back(vertex(p, surface_colour(t, p, view)));
@@ -95,6 +99,10 @@ SceneMesh build_scene_mesh(const SceneCapture &scene, const Camera &camera, cons
         if (scene.immovable[i]) mesh.markers.push_back(vertex(scene.particles[i], kImmovable, kMarkerSize));
         else mesh.particles.push_back(vertex(scene.particles[i], kParticle, kParticleSize));
     }
+    // Crowded, the grey squares would cover the sticks between them and their
+    // strain colours (a 128×128 cloth in the default view: 4.7 px apart), so
+    // the sticks alone show the particles.
+    if (double(mesh.particles.size()) * kCrowded > viewport.width() * viewport.height()) mesh.particles.clear();
     // The far plane just behind the farthest point, so depth keeps its
     // precision for what is there.
     mesh.view_projection = view_projection(camera, viewport, view.near(), std::max(2 * view.near(), farthest * 1.01));

@@ -1,6 +1,6 @@
 // Snapshots: a PNG of the size asked for; particles land on the pixels the
-// camera puts them on; the inspector's text lights its panel; sticks show
-// their strain; the same scene gives the same bytes.
+// camera puts them on, unless crowded; the inspector's text lights its panel;
+// sticks show their strain; the same scene gives the same bytes.
 #include "render/png.h"
 #include "render/snapshot.h"
 #include "render_fixture.h"
@@ -134,6 +134,26 @@ TEST(Snapshot, SticksAreColouredByStrain) {
     EXPECT_LT(stretched[2], 100);
     EXPECT_GT(at_rest[2], 180);
     EXPECT_NEAR(at_rest[0], at_rest[2], 10);
+}
+
+// A grid of free particles, columns × 25, 0.1 m apart, around the origin.
+std::string particle_grid(int columns) {
+    return "local w = tether.world { gravity = { 0, 0, 0 } }\nfor i = 1, " + std::to_string(columns) +
+           " do for j = 1, 25 do w:particle { pos = { (i - 20) / 10, (j - 12) / 10, 0 } } end end";
+}
+
+int lit_pixels(const Image &image) {
+    int lit = 0;
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x) lit += !tether_test::is_background(image, x, y);
+    return lit;
+}
+
+TEST(Snapshot, CrowdedParticlesAreNotDrawn) {
+    // A 320×200 view has room for 1000 particles at 64 pixels each.
+    Scene roomy(particle_grid(40)), crowded(particle_grid(41));
+    EXPECT_GE(lit_pixels(take(roomy.world(), facing_origin(320, 200)).image), 1000 * 2);
+    EXPECT_EQ(lit_pixels(take(crowded.world(), facing_origin(320, 200)).image), 0);
 }
 
 TEST(Snapshot, SameSceneGivesTheSameBytes) {
