@@ -126,7 +126,8 @@ const Image &cloth_image() {
     return image;
 }
 
-// ...then encoded, with no row filter by zlib at level 1 as encode_png does...
+// ...then encoded as encode_png does: no row filter, zlib at level 1, the
+// two halves of the picture on two threads...
 void BM_EncodePng(benchmark::State &state) {
     size_t bytes = 0;
     for (auto _ : state) bytes = encode_png(cloth_image()).size();
