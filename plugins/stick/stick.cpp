@@ -421,7 +421,7 @@ uint32_t strain_colour(float strain) noexcept {
     const float rest[3] = {225, 225, 225};
     const float far[3] = {t > 0 ? 235.0f : 50.0f, t > 0 ? 50.0f : 110.0f, t > 0 ? 40.0f : 235.0f};
     const float f = std::fabs(t);
-    auto mix = [&](int k) { return uint32_t(std::lround(rest[k] + (far[k] - rest[k]) * f)); };
+    auto mix = [&](int k) { return uint32_t(rest[k] + (far[k] - rest[k]) * f + 0.5f); };  // ≥ 0: rounds
     return TETHER_RGBA(mix(0), mix(1), mix(2), 255);
 }
 
