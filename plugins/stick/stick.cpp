@@ -417,7 +417,8 @@ void residual(const tether_particles *p, const void *items, uint32_t count, doub
 constexpr float kFullStrain = 0.2f;
 
 uint32_t strain_colour(float strain) noexcept {
-    const float t = std::clamp(strain / kFullStrain, -1.0f, 1.0f);
+    // NaN (an end not finite: a line pictures leave out) as fully stretched.
+    const float t = std::isnan(strain) ? 1.0f : std::clamp(strain / kFullStrain, -1.0f, 1.0f);
     const float rest[3] = {225, 225, 225};
     const float far[3] = {t > 0 ? 235.0f : 50.0f, t > 0 ? 50.0f : 110.0f, t > 0 ? 40.0f : 235.0f};
     const float f = std::fabs(t);
