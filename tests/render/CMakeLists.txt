@@ -1,6 +1,6 @@
 # Pictures: the renderer's promises checked on real images (EGL surfaceless
 # on Mesa's llvmpipe, as in use), and the CLI's picture options end to end.
-add_executable(render_tests camera_test.cpp snapshot_test.cpp film_strip_test.cpp plot_test.cpp)
+add_executable(render_tests camera_test.cpp snapshot_test.cpp film_strip_test.cpp plot_test.cpp png_test.cpp)
 target_link_libraries(render_tests PRIVATE tether_runtime GTest::gtest_main)
 target_compile_definitions(render_tests PRIVATE TETHER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(render_tests verlet stick pin box_world plane)
