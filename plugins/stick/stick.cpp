@@ -231,16 +231,25 @@ inline void project_shake(tether_particles *p, Stick &c, float omega) {
 // With δ = x_b − x_a, moving a by wa·s·δ and b by −wb·s·δ makes |δ'| = r: a
 // stretched stick (s > 0) shortens, a compressed one (s < 0) lengthens, and
 // Σ m·x is kept because m_a·wa = m_b·wb.
+// The position arrays, read from the view once per call: the rare paths
+// take the view by pointer, so inside the loop the compiler would reload
+// them after every stick.
+struct Positions {
+    float *__restrict x;
+    float *__restrict y;
+    float *__restrict z;
+};
+
 template <bool Relaxed>
-inline void project_one(tether_particles *p, Stick &c, const tether_step *s, float omega) {
+inline void project_one(tether_particles *p, Positions q, Stick &c, const tether_step *s, float omega) {
     if (c.wa < 0) {
         if (c.shake) return project_shake(p, c, omega);
         if (p->inv_mass[c.a] + p->inv_mass[c.b] > 0) return project_compliant(p, c, s, omega);
         return;  // both ends immovable
     }
-    float *__restrict x = p->x;
-    float *__restrict y = p->y;
-    float *__restrict z = p->z;
+    float *__restrict x = q.x;
+    float *__restrict y = q.y;
+    float *__restrict z = q.z;
     const float dx = x[c.b] - x[c.a], dy = y[c.b] - y[c.a], dz = z[c.b] - z[c.a];
     const float d2 = length_sq(dx, dy, dz);
     if (d2 <= kCoincidentSq) [[unlikely]] {  // at rest when r = 0
@@ -367,16 +376,17 @@ inline bool project_eight(tether_particles *p, Stick *c, __m256 omega) {
 
 template <bool Relaxed>
 void project_all(tether_particles *p, Stick *sticks, uint32_t count, const tether_step *s, float omega) noexcept {
+    const Positions q{p->x, p->y, p->z};
     uint32_t i = 0;
 #if defined(__AVX2__)
     if (s->independent) {
         const __m256 omega8 = _mm256_set1_ps(omega);
         for (; i + 8 <= count; i += 8)
             if (!project_eight<Relaxed>(p, sticks + i, omega8))
-                for (uint32_t k = i; k < i + 8; ++k) project_one<Relaxed>(p, sticks[k], s, omega);
+                for (uint32_t k = i; k < i + 8; ++k) project_one<Relaxed>(p, q, sticks[k], s, omega);
     }
 #endif
-    for (; i < count; ++i) project_one<Relaxed>(p, sticks[i], s, omega);  // Gauss–Seidel: each sees its predecessors
+    for (; i < count; ++i) project_one<Relaxed>(p, q, sticks[i], s, omega);  // Gauss–Seidel: each sees its predecessors
 }
 
 void project(tether_particles *p, void *items, uint32_t count, const tether_step *s) noexcept {
