@@ -49,13 +49,25 @@ Colouring colour_items(const std::vector<uint32_t> &particles, uint32_t per_item
         }
     }
 
+    // Within a colour, by lowest particle (ties in visiting order). Threads
+    // split a colour by count, so each then works on the same stretch of
+    // particles colour after colour and keeps it in its own cache; in visiting
+    // order the stray items a colour picks up late (a grid's last column)
+    // would sit at its end and send one thread across the whole cloth, to
+    // fetch lines the other core wrote.
+    std::vector<uint32_t> lowest(n);
+    for (uint32_t i = 0; i < n; ++i) {
+        lowest[i] = at(i, 0);
+        for (uint32_t k = 1; k < per_item; ++k) lowest[i] = std::min(lowest[i], at(i, k));
+    }
     Colouring c;
     c.begin.assign(colours + 1, 0);
     for (uint32_t i = 0; i < n; ++i) ++c.begin[colour[i] + 1];
     std::partial_sum(c.begin.begin(), c.begin.end(), c.begin.begin());
-    c.order.resize(n);
-    std::vector<uint32_t> next(c.begin.begin(), c.begin.end() - 1);
-    for (const uint32_t item : visit) c.order[next[colour[item]]++] = item;  // keeps the visiting order
+    c.order = std::move(visit);
+    std::stable_sort(c.order.begin(), c.order.end(), [&](uint32_t l, uint32_t r) {
+        return colour[l] != colour[r] ? colour[l] < colour[r] : lowest[l] < lowest[r];
+    });
     return c;
 }
 

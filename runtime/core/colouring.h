@@ -9,7 +9,9 @@
 // alternating blocks of that distance, and greedily given the first colour
 // free at all their particles. On a grid this yields two colours per family,
 // each colour a run of consecutive particle indices, which a kernel can load
-// without gathers.
+// without gathers. Within a colour, items are ordered by their lowest
+// particle, so threads that split a colour by count each keep to one stretch
+// of particles from colour to colour.
 #include <cstddef>
 #include <cstdint>
 #include <vector>

@@ -63,6 +63,27 @@ TEST(Colouring, GridClothGetsTwoColoursPerDirectionInRuns) {
     EXPECT_GT(double(unit_steps) / steps, 0.6);
 }
 
+TEST(Colouring, EachColourIsOrderedByLowestParticleSoHalvesKeepApart) {
+    // Two threads split a colour by count. Each colour's first half must stay
+    // in the same stretch of the cloth from colour to colour: the halves'
+    // particles overlap by at most a row (n + 1), not across the whole cloth.
+    const uint32_t n = 32;
+    const std::vector<uint32_t> p = grid_sticks(n);
+    const tether::Colouring c = tether::colour_items(p, 2, std::vector<float>(n * n, 1.0f));
+    for (uint32_t colour = 0; colour < c.colours(); ++colour) {
+        const uint32_t begin = c.begin[colour], end = c.begin[colour + 1], half = (begin + end) / 2;
+        uint32_t first_max = 0, second_min = UINT32_MAX, previous_lowest = 0;
+        for (uint32_t k = begin; k < end; ++k) {
+            const uint32_t a = p[c.order[k] * 2], b = p[c.order[k] * 2 + 1];
+            EXPECT_GE(std::min(a, b), previous_lowest) << "colour " << colour << " position " << k - begin;
+            previous_lowest = std::min(a, b);
+            if (k < half) first_max = std::max(first_max, std::max(a, b));
+            else second_min = std::min(second_min, std::min(a, b));
+        }
+        EXPECT_LE(first_max, second_min + n + 1) << "colour " << colour;
+    }
+}
+
 TEST(Colouring, RandomTrianglesArePartitioned) {
     std::mt19937 rng(7);
     std::uniform_int_distribution<uint32_t> pick(0, 199);
