@@ -83,22 +83,52 @@ void ConstraintBatch::prepare(const std::vector<uint32_t> &group_passes, bool gr
         while (end < n && passes_of(end) == passes) ++end;
         if (passes == 0) break;  // inert items, last
         if (solver == Solver::gauss_seidel || per_item_ == 0) {
-            ranges_.push_back({begin, end, passes, false});
+            ranges_.push_back({begin, end, passes, false, kNoDomain});
         } else {
-            const std::vector<uint32_t> block(particles_.begin() + size_t(begin) * per_item_,
-                                              particles_.begin() + size_t(end) * per_item_);
-            const Colouring c = colour_items(block, per_item_, inv_mass);
-            std::vector<uint32_t> whole(n);
-            std::iota(whole.begin(), whole.end(), 0u);
-            for (uint32_t k = 0; k < c.order.size(); ++k) whole[begin + k] = begin + c.order[k];
-            reorder(whole);
-            for (uint32_t colour = 0; colour < c.colours(); ++colour)
-                ranges_.push_back({begin + c.begin[colour], begin + c.begin[colour + 1], passes,
-                                   solver == Solver::coloured});
-            colours_ = std::max(colours_, c.colours());
+            colour_domains(begin, end, passes, solver == Solver::coloured, inv_mass);
         }
         begin = end;
     }
+}
+
+void ConstraintBatch::colour_domains(uint32_t begin, uint32_t end, uint32_t passes, bool independent,
+                                     const std::vector<float> &inv_mass) {
+    const uint32_t count = end - begin, particle_count = uint32_t(inv_mass.size());
+    const uint32_t domains = count >= kDomainItems ? kDomains : 1;
+    // Each item's domain by its movable particles (immovable ones are never
+    // written, so any domain may share them); `domains` is the boundary.
+    std::vector<uint32_t> domain_of(count, 0);
+    if (domains > 1)
+        for (uint32_t i = 0; i < count; ++i) {
+            uint32_t d = kNoDomain;
+            for (uint32_t k = 0; k < per_item_; ++k) {
+                const uint32_t q = particles_[size_t(begin + i) * per_item_ + k];
+                if (inv_mass[q] == 0) continue;
+                const uint32_t dq = uint32_t(uint64_t(q) * domains / particle_count);
+                d = d == kNoDomain || d == dq ? dq : domains;
+            }
+            domain_of[i] = d == kNoDomain ? 0 : d;
+        }
+    std::vector<uint32_t> whole(size());
+    std::iota(whole.begin(), whole.end(), 0u);
+    uint32_t placed = begin;
+    for (uint32_t d = 0; d <= domains; ++d) {
+        std::vector<uint32_t> members, block;
+        for (uint32_t i = 0; i < count; ++i)
+            if (domain_of[i] == d) {
+                members.push_back(begin + i);
+                block.insert(block.end(), particles_.begin() + size_t(begin + i) * per_item_,
+                             particles_.begin() + size_t(begin + i + 1) * per_item_);
+            }
+        const Colouring c = colour_items(block, per_item_, inv_mass);
+        for (uint32_t k = 0; k < c.order.size(); ++k) whole[placed + k] = members[c.order[k]];
+        for (uint32_t colour = 0; colour < c.colours(); ++colour)
+            ranges_.push_back({placed + c.begin[colour], placed + c.begin[colour + 1], passes, independent,
+                               d < domains && domains > 1 ? d : kNoDomain});
+        colours_ = std::max(colours_, c.colours());
+        placed += uint32_t(members.size());
+    }
+    reorder(whole);
 }
 
 uint32_t ConstraintBatch::active_in_pass(uint32_t pass) const {

@@ -7,8 +7,15 @@
 // build order survives within a count), which makes "every item whose group
 // still wants pass k" a prefix of the ranges. With the coloured solver, each
 // pass count's items are further ordered by colour, one range per colour, and
-// a range's items share no particle. Items whose particles are all immovable
-// are inert: stored and counted, never projected.
+// a range's items share no particle. A large pass count's items are first cut
+// into domains: contiguous stretches of particle indices, an item going to
+// the domain its movable particles all lie in, or to the boundary when they
+// straddle two. Domains share no particle, so they are projected side by
+// side, one thread to a stretch of the cloth with no barrier between its
+// colours; the boundary follows. The number of domains is fixed by the
+// items, never by the thread count, so every thread count projects in the
+// same order. Items whose particles are all immovable are inert: stored and
+// counted, never projected.
 #include <tether/plugin.h>
 
 #include <cstddef>
@@ -28,7 +35,12 @@ public:
         uint32_t begin, end;  // slots
         uint32_t passes;      // projected in passes 0 .. passes-1
         bool independent;     // no two items share a particle
+        uint32_t domain;      // kNoDomain, or the domain all of the range's items lie in
     };
+    static constexpr uint32_t kNoDomain = UINT32_MAX;
+    // Domains a pass count's items are cut into, when there are at least
+    // kDomainItems of them (fewer: one stretch, no boundary).
+    static constexpr uint32_t kDomains = 8, kDomainItems = 16384;
 
     explicit ConstraintBatch(const tether_constraint_kind *kind);
 
@@ -65,6 +77,10 @@ public:
 
 private:
     void reorder(const std::vector<uint32_t> &order);
+    // Orders one pass count's items [begin, end) domain by domain, then the
+    // boundary, each coloured, and appends their ranges.
+    void colour_domains(uint32_t begin, uint32_t end, uint32_t passes, bool independent,
+                        const std::vector<float> &inv_mass);
 
     const tether_constraint_kind *kind_;
     uint32_t per_item_;  // particles per item: the kind's TETHER_PARTICLE parameters

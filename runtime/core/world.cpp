@@ -256,8 +256,10 @@ void World::relax(const tether_step &step) {
         for (ConstraintBatch &b : constraints_) {
             // Gauss–Seidel ranges of every group still relaxing are adjacent
             // slots: one call takes them all.
-            ConstraintBatch::Range merged{0, 0, 0, false};
-            for (const ConstraintBatch::Range &r : b.ranges()) {
+            const std::vector<ConstraintBatch::Range> &ranges = b.ranges();
+            ConstraintBatch::Range merged{0, 0, 0, false, ConstraintBatch::kNoDomain};
+            for (size_t i = 0; i < ranges.size(); ++i) {
+                const ConstraintBatch::Range &r = ranges[i];
                 if (r.passes <= pass) break;
                 if (!r.independent && !merged.independent && merged.end == r.begin && merged.end > merged.begin) {
                     merged.end = r.end;
@@ -265,6 +267,16 @@ void World::relax(const tether_step &step) {
                 }
                 if (merged.end > merged.begin) project(b, merged, s);
                 merged = r;
+                if (r.independent && r.domain != ConstraintBatch::kNoDomain) {
+                    // A pass count's domains are adjacent ranges: one parallel call takes them all.
+                    size_t last = i + 1;
+                    while (last < ranges.size() && ranges[last].domain != ConstraintBatch::kNoDomain &&
+                           ranges[last].passes == r.passes)
+                        ++last;
+                    project_domains(b, &ranges[i], uint32_t(last - i), s);
+                    merged.end = merged.begin;  // taken
+                    i = last - 1;
+                }
             }
             if (merged.end > merged.begin) project(b, merged, s);
         }
@@ -306,7 +318,37 @@ void project_share(void *context, uint32_t worker, uint32_t workers) {
     if (end > begin) r.kind->project(r.view, r.items + size_t(begin) * r.kind->item_size, end - begin, r.step);
 }
 
+// A pass count's domains, side by side: worker w takes the domains
+// d with d·workers/kDomains = w, a stretch of particles, colour by colour.
+struct SplitDomains {
+    ConstraintBatch *batch;
+    tether_particles *view;
+    const ConstraintBatch::Range *ranges;
+    uint32_t count;
+    const tether_step *step;
+};
+
+void project_domains_share(void *context, uint32_t worker, uint32_t workers) {
+    const SplitDomains &j = *static_cast<SplitDomains *>(context);
+    const tether_constraint_kind *kind = j.batch->kind();
+    for (uint32_t i = 0; i < j.count; ++i) {
+        const ConstraintBatch::Range &r = j.ranges[i];
+        if (uint64_t(r.domain) * workers / ConstraintBatch::kDomains != worker) continue;
+        kind->project(j.view, j.batch->slot(r.begin), r.end - r.begin, j.step);
+    }
+}
+
 }  // namespace
+
+void World::project_domains(ConstraintBatch &b, const ConstraintBatch::Range *ranges, uint32_t count,
+                            const tether_step &step) {
+    StageTimer timer(profile_.get(), b.kind(), "constraint ", b.kind()->name);
+    tether_step s = step;
+    s.independent = 1;
+    SplitDomains split{&b, &view_, ranges, count, &s};
+    if (pool_) pool_->run(project_domains_share, &split);
+    else project_domains_share(&split, 0, 1);
+}
 
 void World::project(ConstraintBatch &b, const ConstraintBatch::Range &r, const tether_step &step) {
     StageTimer timer(profile_.get(), b.kind(), "constraint ", b.kind()->name);

@@ -47,6 +47,25 @@ void expect_partition(const tether::Colouring &c, const std::vector<uint32_t> &p
     expect_partition_ignoring(c, p, per_item, UINT32_MAX);
 }
 
+// A kind of two-particle items, for batches of the grid's sticks.
+struct Item {
+    uint32_t a, b;
+};
+constexpr tether_param kItemParams[] = {{"a", TETHER_PARTICLE, 0, 0, 0, 0, 0, ""},
+                                        {"b", TETHER_PARTICLE, 4, 0, 0, 0, 0, ""}};
+const tether_constraint_kind kItemKind = {sizeof(tether_constraint_kind), "pair", "", sizeof(Item), kItemParams, 2};
+
+// Adds an n×n grid's sticks, stick i to group group_of(i); returns their count.
+template <class GroupOf>
+uint32_t add_grid(tether::ConstraintBatch &batch, uint32_t n, GroupOf group_of) {
+    const std::vector<uint32_t> p = grid_sticks(n);
+    for (size_t i = 0; i < p.size(); i += 2) {
+        const Item item{p[i], p[i + 1]};
+        batch.add(&item, {p[i], p[i + 1]}, group_of(i / 2), false);
+    }
+    return uint32_t(p.size() / 2);
+}
+
 }  // namespace
 
 TEST(Colouring, GridClothGetsTwoColoursPerDirectionInRuns) {
@@ -113,18 +132,8 @@ TEST(Colouring, ItemsSharingOnlyAnImmovableParticleShareAColour) {
 }
 
 TEST(Colouring, BatchRangesAreIndependentAndCoverEveryActiveItem) {
-    struct Item {
-        uint32_t a, b;
-    };
-    constexpr tether_param params[] = {{"a", TETHER_PARTICLE, 0, 0, 0, 0, 0, ""},
-                                       {"b", TETHER_PARTICLE, 4, 0, 0, 0, 0, ""}};
-    const tether_constraint_kind kind = {sizeof(tether_constraint_kind), "pair", "", sizeof(Item), params, 2};
-    tether::ConstraintBatch batch(&kind);
-    const std::vector<uint32_t> p = grid_sticks(16);
-    for (size_t i = 0; i < p.size(); i += 2) {
-        const Item item{p[i], p[i + 1]};
-        batch.add(&item, {p[i], p[i + 1]}, i % 3 == 0 ? 1 : 0, false);
-    }
+    tether::ConstraintBatch batch(&kItemKind);
+    const uint32_t items = add_grid(batch, 16, [](uint32_t i) { return i % 3 == 0 ? 1u : 0u; });
     batch.prepare({2, 4}, true, tether::Solver::coloured, std::vector<float>(256, 1.0f));
     uint32_t covered = 0;
     for (const auto &r : batch.ranges()) {
@@ -137,6 +146,54 @@ TEST(Colouring, BatchRangesAreIndependentAndCoverEveryActiveItem) {
         }
         covered += r.end - r.begin;
     }
-    EXPECT_EQ(covered, p.size() / 2);
-    EXPECT_EQ(batch.active_in_pass(3), uint32_t((p.size() / 2 + 2) / 3));  // group 1's items
+    EXPECT_EQ(covered, items);
+    EXPECT_EQ(batch.active_in_pass(3), (items + 2) / 3);  // group 1's items
+}
+
+TEST(Colouring, LargeBatchesAreCutIntoDomainsThenTheBoundary) {
+    using tether::ConstraintBatch;
+    auto prepared = [](uint32_t n, ConstraintBatch &batch) {
+        const uint32_t items = add_grid(batch, n, [](uint32_t) { return 0u; });
+        batch.prepare({4}, true, tether::Solver::coloured, std::vector<float>(n * n, 1.0f));
+        return items;
+    };
+    const uint32_t n = 128, particles = n * n;
+    ConstraintBatch batch(&kItemKind);
+    const uint32_t items = prepared(n, batch);
+    ASSERT_GE(items, ConstraintBatch::kDomainItems);
+    auto domain = [&](uint32_t q) { return uint64_t(q) * ConstraintBatch::kDomains / particles; };
+    uint32_t covered = 0, previous = 0, boundary = 0;
+    bool in_boundary = false;
+    for (const ConstraintBatch::Range &r : batch.ranges()) {
+        EXPECT_TRUE(r.independent);
+        if (r.domain == ConstraintBatch::kNoDomain) {
+            in_boundary = true;
+        } else {
+            EXPECT_FALSE(in_boundary) << "a domain's range after the boundary's";
+            EXPECT_GE(r.domain, previous);
+            previous = r.domain;
+        }
+        std::set<uint32_t> touched;
+        for (uint32_t s = r.begin; s < r.end; ++s) {
+            const Item &item = *reinterpret_cast<const Item *>(batch.slot(s));
+            EXPECT_TRUE(touched.insert(item.a).second && touched.insert(item.b).second);
+            if (r.domain == ConstraintBatch::kNoDomain) {
+                EXPECT_NE(domain(item.a), domain(item.b)) << "a boundary item inside one domain";
+                ++boundary;
+            } else {
+                EXPECT_EQ(domain(item.a), r.domain);
+                EXPECT_EQ(domain(item.b), r.domain);
+            }
+        }
+        covered += r.end - r.begin;
+    }
+    EXPECT_EQ(covered, items);
+    EXPECT_EQ(previous, ConstraintBatch::kDomains - 1);
+    // The reference cloth's domains are stretches of 16 rows: 7 cuts, each
+    // crossed by a row's vertical and diagonal sticks.
+    EXPECT_EQ(boundary, (ConstraintBatch::kDomains - 1) * (2 * n - 1));
+
+    ConstraintBatch small(&kItemKind);
+    ASSERT_LT(prepared(32, small), ConstraintBatch::kDomainItems);
+    for (const ConstraintBatch::Range &r : small.ranges()) EXPECT_EQ(r.domain, ConstraintBatch::kNoDomain);
 }
