@@ -61,7 +61,12 @@ constexpr float kCoincidentSq = 1e-30f;
 // same float and the first projection is an exact no-op. The SIMD path below
 // uses the same operations in the same order, so both give identical bits:
 // results do not depend on how a call is split between them or over threads.
-inline float length_sq(float dx, float dy, float dz) { return dx * dx + dy * dy + dz * dz; }
+// A template, so the SIMD kernels use it on whole vectors (GCC and clang give
+// __m256 and __m512 arithmetic operators).
+template <class T>
+inline T length_sq(T dx, T dy, T dz) {
+    return dx * dx + dy * dy + dz * dz;
+}
 
 inline float distance_sq(const tether_particles *p, uint32_t a, uint32_t b) {
     return length_sq(p->x[b] - p->x[a], p->y[b] - p->y[a], p->z[b] - p->z[a]);
@@ -264,6 +269,15 @@ inline void project_one(tether_particles *p, Positions q, Stick &c, const tether
 }
 
 #if defined(__AVX2__)
+// The ends' moves for a whole vector of sticks, as project_one() makes them
+// per stick: the same operations in the same order at any width.
+template <class V>
+inline void move_ends(V wa, V f, V dx, V dy, V dz, V *xa, V *ya, V *za, V *xb, V *yb, V *zb) {
+    const V sa = wa * f, sb = (1.0f - wa) * f;
+    *xa += sa * dx, *ya += sa * dy, *za += sa * dz;
+    *xb -= sb * dx, *yb -= sb * dy, *zb -= sb * dz;
+}
+
 // Eight independent sticks at once. Where their ends are runs of consecutive
 // particles (a grid's vertical and diagonal sticks, coloured) or consecutive
 // pairs (its horizontal ones), positions are plain vector loads and stores;
@@ -323,9 +337,8 @@ inline bool project_eight(tether_particles *p, Stick *c, __m256 omega) {
         xa = _mm256_i32gather_ps(x, ia, 4), ya = _mm256_i32gather_ps(y, ia, 4), za = _mm256_i32gather_ps(z, ia, 4);
         xb = _mm256_i32gather_ps(x, ib, 4), yb = _mm256_i32gather_ps(y, ib, 4), zb = _mm256_i32gather_ps(z, ib, 4);
     }
-    const __m256 dx = _mm256_sub_ps(xb, xa), dy = _mm256_sub_ps(yb, ya), dz = _mm256_sub_ps(zb, za);
-    const __m256 d2 = _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(dx, dx), _mm256_mul_ps(dy, dy)),
-                                    _mm256_mul_ps(dz, dz));
+    const __m256 dx = xb - xa, dy = yb - ya, dz = zb - za;
+    const __m256 d2 = length_sq(dx, dy, dz);
     const __m256 sign = _mm256_set1_ps(-0.0f);
     const __m256 r2 = _mm256_andnot_ps(sign, rest_sq);
     const __m256 approx = _mm256_div_ps(_mm256_sub_ps(d2, r2), _mm256_add_ps(d2, r2));
@@ -342,13 +355,8 @@ inline bool project_eight(tether_particles *p, Stick *c, __m256 omega) {
     if (_mm256_movemask_ps(_mm256_and_ps(coincident, _mm256_cmp_ps(r2, _mm256_setzero_ps(), _CMP_GT_OQ))))
         return false;
     f = _mm256_and_ps(f, apart);
-    if constexpr (Relaxed) f = _mm256_mul_ps(f, omega);
-    const __m256 sa = _mm256_mul_ps(wa, f);
-    const __m256 sb = _mm256_mul_ps(_mm256_sub_ps(_mm256_set1_ps(1.0f), wa), f);
-    xa = _mm256_add_ps(xa, _mm256_mul_ps(sa, dx)), ya = _mm256_add_ps(ya, _mm256_mul_ps(sa, dy));
-    za = _mm256_add_ps(za, _mm256_mul_ps(sa, dz));
-    xb = _mm256_sub_ps(xb, _mm256_mul_ps(sb, dx)), yb = _mm256_sub_ps(yb, _mm256_mul_ps(sb, dy));
-    zb = _mm256_sub_ps(zb, _mm256_mul_ps(sb, dz));
+    if constexpr (Relaxed) f = f * omega;
+    move_ends(wa, f, dx, dy, dz, &xa, &ya, &za, &xb, &yb, &zb);
     if (runs) {
         _mm256_storeu_ps(x + a0, xa), _mm256_storeu_ps(y + a0, ya), _mm256_storeu_ps(z + a0, za);
         _mm256_storeu_ps(x + b0, xb), _mm256_storeu_ps(y + b0, yb), _mm256_storeu_ps(z + b0, zb);
@@ -374,6 +382,87 @@ inline bool project_eight(tether_particles *p, Stick *c, __m256 omega) {
 }
 #endif
 
+#if defined(__AVX512F__)
+// Sixteen independent sticks whose ends are runs of consecutive particles
+// (a grid's vertical and diagonal sticks, coloured) or sixteen consecutive
+// pairs (its horizontal ones): the same operations as project_eight(), in
+// the same order, on twice the lanes. Returns false (nothing done) for any
+// other sixteen, or when one needs the scalar path; project_eight() then
+// takes them as two eights.
+template <bool Relaxed>
+inline bool project_sixteen(tether_particles *p, Stick *c, __m512 omega) {
+    // The sixteen 16-byte heads, two sticks to a register, deinterleaved
+    // into a, b, r², wa: first four sticks' fields each, then eight, then sixteen.
+    const __m512i fours = _mm512_setr_epi32(0, 8, 16, 24, 1, 9, 17, 25, 2, 10, 18, 26, 3, 11, 19, 27);
+    __m512 h[4];
+    for (int k = 0; k < 4; ++k)
+        h[k] = _mm512_permutex2var_ps(_mm512_loadu_ps(c + 4 * k), fours, _mm512_loadu_ps(c + 4 * k + 2));
+    const __m512i first = _mm512_setr_epi32(0, 1, 2, 3, 16, 17, 18, 19, 4, 5, 6, 7, 20, 21, 22, 23);
+    const __m512i second = _mm512_add_epi32(first, _mm512_set1_epi32(8));
+    const __m512 ab01 = _mm512_permutex2var_ps(h[0], first, h[1]), rw01 = _mm512_permutex2var_ps(h[0], second, h[1]);
+    const __m512 ab23 = _mm512_permutex2var_ps(h[2], first, h[3]), rw23 = _mm512_permutex2var_ps(h[2], second, h[3]);
+    const __m512i low_halves = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 16, 17, 18, 19, 20, 21, 22, 23);
+    const __m512i high_halves = _mm512_add_epi32(low_halves, _mm512_set1_epi32(8));
+    const __m512i ia = _mm512_castps_si512(_mm512_permutex2var_ps(ab01, low_halves, ab23));
+    const __m512i ib = _mm512_castps_si512(_mm512_permutex2var_ps(ab01, high_halves, ab23));
+    const __m512 rest_sq = _mm512_permutex2var_ps(rw01, low_halves, rw23);
+    const __m512 wa = _mm512_permutex2var_ps(rw01, high_halves, rw23);
+    const __m512i zero = _mm512_setzero_si512();
+    if (_mm512_cmplt_epi32_mask(_mm512_castps_si512(wa), zero)) return false;  // a negative wa: scalar path
+
+    const __m512i lanes = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+    const uint32_t a0 = c[0].a, b0 = c[0].b;
+    const bool runs = _mm512_cmpeq_epi32_mask(ia, _mm512_add_epi32(_mm512_set1_epi32(int(a0)), lanes)) == 0xFFFF &&
+                      _mm512_cmpeq_epi32_mask(ib, _mm512_add_epi32(_mm512_set1_epi32(int(b0)), lanes)) == 0xFFFF;
+    const __m512i pairs_a = _mm512_add_epi32(_mm512_set1_epi32(int(a0)), _mm512_add_epi32(lanes, lanes));
+    const bool pairs = !runs && _mm512_cmpeq_epi32_mask(ia, pairs_a) == 0xFFFF &&
+                       _mm512_cmpeq_epi32_mask(ib, _mm512_add_epi32(pairs_a, _mm512_set1_epi32(1))) == 0xFFFF;
+    if (!runs && !pairs) return false;
+
+    float *x = p->x, *y = p->y, *z = p->z;
+    // Pairs: x[a0 .. a0+31], a in the even elements and b in the odd.
+    const __m512i even = _mm512_add_epi32(lanes, lanes), odd = _mm512_add_epi32(even, _mm512_set1_epi32(1));
+    __m512 xa, ya, za, xb, yb, zb;
+    auto load = [&](const float *v, __m512 *at_a, __m512 *at_b) {
+        if (runs) {
+            *at_a = _mm512_loadu_ps(v + a0), *at_b = _mm512_loadu_ps(v + b0);
+        } else {
+            const __m512 lo = _mm512_loadu_ps(v + a0), hi = _mm512_loadu_ps(v + a0 + 16);
+            *at_a = _mm512_permutex2var_ps(lo, even, hi), *at_b = _mm512_permutex2var_ps(lo, odd, hi);
+        }
+    };
+    load(x, &xa, &xb), load(y, &ya, &yb), load(z, &za, &zb);
+    const __m512 dx = xb - xa, dy = yb - ya, dz = zb - za;
+    const __m512 d2 = length_sq(dx, dy, dz);
+    const __m512 r2 = _mm512_abs_ps(rest_sq);
+    __m512 f = _mm512_div_ps(_mm512_sub_ps(d2, r2), _mm512_add_ps(d2, r2));
+    if (const __mmask16 exact = _mm512_cmplt_epi32_mask(_mm512_castps_si512(rest_sq), zero)) {
+        // r2 holds |−r| = r in these lanes: s = 1 − r/|δ|, as the scalar path.
+        // (The masked square root: GCC 12 warns of the unmasked one's undefined pass-through.)
+        f = _mm512_mask_sub_ps(f, exact, _mm512_set1_ps(1.0f), _mm512_div_ps(r2, _mm512_mask_sqrt_ps(d2, exact, d2)));
+    }
+    const __mmask16 apart = _mm512_cmp_ps_mask(d2, _mm512_set1_ps(kCoincidentSq), _CMP_GT_OQ);
+    const __mmask16 coincident = _mm512_cmp_ps_mask(d2, _mm512_set1_ps(kCoincidentSq), _CMP_LE_OQ);
+    if (coincident & _mm512_cmp_ps_mask(r2, _mm512_setzero_ps(), _CMP_GT_OQ)) return false;
+    f = _mm512_maskz_mov_ps(apart, f);
+    if constexpr (Relaxed) f = f * omega;
+    move_ends(wa, f, dx, dy, dz, &xa, &ya, &za, &xb, &yb, &zb);
+    // Pairs go back interleaved: a_k, b_k at a0 + 2k, a0 + 2k + 1.
+    const __m512i first_eight = _mm512_setr_epi32(0, 16, 1, 17, 2, 18, 3, 19, 4, 20, 5, 21, 6, 22, 7, 23);
+    const __m512i last_eight = _mm512_add_epi32(first_eight, _mm512_set1_epi32(8));
+    auto store = [&](float *v, __m512 at_a, __m512 at_b) {
+        if (runs) {
+            _mm512_storeu_ps(v + a0, at_a), _mm512_storeu_ps(v + b0, at_b);
+        } else {
+            _mm512_storeu_ps(v + a0, _mm512_permutex2var_ps(at_a, first_eight, at_b));
+            _mm512_storeu_ps(v + a0 + 16, _mm512_permutex2var_ps(at_a, last_eight, at_b));
+        }
+    };
+    store(x, xa, xb), store(y, ya, yb), store(z, za, zb);
+    return true;
+}
+#endif
+
 template <bool Relaxed>
 void project_all(tether_particles *p, Stick *sticks, uint32_t count, const tether_step *s, float omega) noexcept {
     const Positions q{p->x, p->y, p->z};
@@ -381,9 +470,16 @@ void project_all(tether_particles *p, Stick *sticks, uint32_t count, const tethe
 #if defined(__AVX2__)
     if (s->independent) {
         const __m256 omega8 = _mm256_set1_ps(omega);
-        for (; i + 8 <= count; i += 8)
-            if (!project_eight<Relaxed>(p, sticks + i, omega8))
-                for (uint32_t k = i; k < i + 8; ++k) project_one<Relaxed>(p, q, sticks[k], s, omega);
+        auto eight = [&](uint32_t at) {
+            if (!project_eight<Relaxed>(p, sticks + at, omega8))
+                for (uint32_t k = at; k < at + 8; ++k) project_one<Relaxed>(p, q, sticks[k], s, omega);
+        };
+#if defined(__AVX512F__)
+        const __m512 omega16 = _mm512_set1_ps(omega);
+        for (; i + 16 <= count; i += 16)
+            if (!project_sixteen<Relaxed>(p, sticks + i, omega16)) eight(i), eight(i + 8);
+#endif
+        for (; i + 8 <= count; i += 8) eight(i);
     }
 #endif
     for (; i < count; ++i) project_one<Relaxed>(p, q, sticks[i], s, omega);  // Gauss–Seidel: each sees its predecessors

@@ -7,7 +7,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <limits>
+#include <string>
 
 namespace {
 
@@ -502,6 +504,44 @@ TEST(StickRelaxation, OverRelaxedPassesConvergeAChainFaster) {
                     StretchedChain::kLinks, passes, e1, e18);
         EXPECT_LT(e18, 0.75 * e1);
     }
+}
+
+// Thirty-two independent sticks in each arrangement the SIMD kernels load
+// differently (runs of consecutive ends, consecutive pairs, runs broken in
+// the middle of a sixteen, scattered ends), exact and approximate mixed, plain
+// and over-relaxed: one independent call and the sticks one by one give the
+// same bits.
+TEST(StickRelaxation, EveryLayoutOfIndependentSticksAgreesWithScalarBitForBit) {
+    constexpr uint32_t kSticks = 32, kParticles = 96;
+    auto runs = [](uint32_t k) { return std::pair<uint32_t, uint32_t>{k, 40 + k}; };
+    auto pairs = [](uint32_t k) { return std::pair<uint32_t, uint32_t>{2 * k, 2 * k + 1}; };
+    auto broken = [](uint32_t k) { return std::pair<uint32_t, uint32_t>{k + (k >= 5 ? 3 : 0), 50 + k}; };
+    auto scattered = [](uint32_t k) { return std::pair<uint32_t, uint32_t>{(k * 7) % kSticks, 95 - k}; };
+    const std::function<std::pair<uint32_t, uint32_t>(uint32_t)> layouts[] = {runs, pairs, broken, scattered};
+    const char *names[] = {"runs", "pairs", "broken runs", "scattered"};
+    for (int layout = 0; layout < 4; ++layout)
+        for (float over : {0.0f, 0.7f}) {
+            SCOPED_TRACE(std::string(names[layout]) + (over > 0 ? ", over-relaxed" : ""));
+            Particles a(kParticles), b(kParticles);
+            Items ia(stick(), kSticks), ib(stick(), kSticks);
+            for (uint32_t q = 0; q < kParticles; ++q)
+                for (Particles *p : {&a, &b}) p->place(q, {float(q % 7) * 0.3f, float(q % 5) * 0.2f, float(q) * 0.01f});
+            for (uint32_t k = 0; k < kSticks; ++k) {
+                const auto [pa, pb] = layouts[layout](k);
+                for (Items *i : {&ia, &ib})
+                    i->set("a", pa, k).set("b", pb, k).set("rest", 0.5 + 0.01 * k, k).set("approx", k % 3 != 0, k);
+            }
+            ASSERT_EQ(ia.init(stick().init, a.view()), "");
+            ASSERT_EQ(ib.init(stick().init, b.view()), "");
+            tether_step together{}, alone{};
+            together.independent = 1;
+            together.over_relaxation = alone.over_relaxation = over;
+            tether_particles va = a.view(), vb = b.view();
+            stick().project(&va, ia.data(), kSticks, &together);
+            for (uint32_t k = 0; k < kSticks; ++k)
+                stick().project(&vb, static_cast<unsigned char *>(ib.data()) + k * stick().item_size, 1, &alone);
+            for (uint32_t q = 0; q < kParticles; ++q) EXPECT_EQ(a.pos(q), b.pos(q)) << q;
+        }
 }
 
 // Eight independent sticks (the AVX2 path when built with it) and the same
