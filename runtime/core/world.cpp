@@ -257,7 +257,8 @@ void World::relax(const tether_step &step) {
             // Gauss–Seidel ranges of every group still relaxing are adjacent
             // slots: one call takes them all.
             const std::vector<ConstraintBatch::Range> &ranges = b.ranges();
-            ConstraintBatch::Range merged{0, 0, 0, false, ConstraintBatch::kNoDomain};
+            const ConstraintBatch::Range none{0, 0, 0, false, ConstraintBatch::kNoDomain};
+            ConstraintBatch::Range merged = none;
             for (size_t i = 0; i < ranges.size(); ++i) {
                 const ConstraintBatch::Range &r = ranges[i];
                 if (r.passes <= pass) break;
@@ -266,7 +267,7 @@ void World::relax(const tether_step &step) {
                     continue;
                 }
                 if (merged.end > merged.begin) project(b, merged, s);
-                merged = r;
+                merged = none;
                 if (r.independent && r.domain != ConstraintBatch::kNoDomain) {
                     // A pass count's domains are adjacent ranges: one parallel call takes them all.
                     size_t last = i + 1;
@@ -274,9 +275,10 @@ void World::relax(const tether_step &step) {
                            ranges[last].passes == r.passes)
                         ++last;
                     project_domains(b, &ranges[i], uint32_t(last - i), s);
-                    merged.end = merged.begin;  // taken
                     i = last - 1;
+                    continue;
                 }
+                merged = r;
             }
             if (merged.end > merged.begin) project(b, merged, s);
         }
