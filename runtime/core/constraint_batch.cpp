@@ -83,7 +83,7 @@ void ConstraintBatch::prepare(const std::vector<uint32_t> &group_passes, bool gr
         while (end < n && passes_of(end) == passes) ++end;
         if (passes == 0) break;  // inert items, last
         if (solver == Solver::gauss_seidel || per_item_ == 0) {
-            ranges_.push_back({begin, end, passes, false, kNoDomain});
+            ranges_.push_back({begin, end, passes, false, kNoDomain, kNoDomain});
         } else {
             colour_domains(begin, end, passes, solver == Solver::coloured, inv_mass);
         }
@@ -93,40 +93,52 @@ void ConstraintBatch::prepare(const std::vector<uint32_t> &group_passes, bool gr
 
 void ConstraintBatch::colour_domains(uint32_t begin, uint32_t end, uint32_t passes, bool independent,
                                      const std::vector<float> &inv_mass) {
+    static_assert((kDomains & (kDomains - 1)) == 0, "cells are aligned blocks: a power of two");
     const uint32_t count = end - begin, particle_count = uint32_t(inv_mass.size());
-    const uint32_t domains = count >= kDomainItems ? kDomains : 1;
-    // Each item's domain by its movable particles (immovable ones are never
-    // written, so any domain may share them); `domains` is the boundary.
-    std::vector<uint32_t> domain_of(count, 0);
-    if (domains > 1)
-        for (uint32_t i = 0; i < count; ++i) {
-            uint32_t d = kNoDomain;
-            for (uint32_t k = 0; k < per_item_; ++k) {
-                const uint32_t q = particles_[size_t(begin + i) * per_item_ + k];
-                if (inv_mass[q] == 0) continue;
-                const uint32_t dq = uint32_t(uint64_t(q) * domains / particle_count);
-                d = d == kNoDomain || d == dq ? dq : domains;
-            }
-            domain_of[i] = d == kNoDomain ? 0 : d;
+    const bool cut = count >= kDomainItems;
+    const uint32_t domains = cut ? kDomains : 1;
+    // Cells in their order: size 1 (the domains), 2, 4, ..., each left to right.
+    struct Cell {
+        uint32_t first, size;
+        std::vector<uint32_t> members;
+    };
+    std::vector<Cell> cells;
+    for (uint32_t size = 1; size <= domains; size *= 2)
+        for (uint32_t first = 0; first < domains; first += size) cells.push_back({first, size, {}});
+    // Each item to the cell of its movable particles (immovable ones are never
+    // written, so any cell may share them; an item with none goes to the first).
+    for (uint32_t i = begin; i < end; ++i) {
+        uint32_t lo = domains, hi = 0;
+        for (uint32_t k = 0; k < per_item_ && cut; ++k) {
+            const uint32_t q = particles_[size_t(i) * per_item_ + k];
+            if (inv_mass[q] == 0) continue;
+            const uint32_t d = uint32_t(uint64_t(q) * domains / particle_count);
+            lo = std::min(lo, d), hi = std::max(hi, d);
         }
+        uint32_t cell = 0;
+        if (lo < domains)
+            for (uint32_t size = 1, offset = 0; size <= domains; offset += domains / size, size *= 2)
+                if (lo / size == hi / size) {
+                    cell = offset + lo / size;
+                    break;
+                }
+        cells[cell].members.push_back(i);
+    }
     std::vector<uint32_t> whole(size());
     std::iota(whole.begin(), whole.end(), 0u);
     uint32_t placed = begin;
-    for (uint32_t d = 0; d <= domains; ++d) {
-        std::vector<uint32_t> members, block;
-        for (uint32_t i = 0; i < count; ++i)
-            if (domain_of[i] == d) {
-                members.push_back(begin + i);
-                block.insert(block.end(), particles_.begin() + size_t(begin + i) * per_item_,
-                             particles_.begin() + size_t(begin + i + 1) * per_item_);
-            }
+    for (const Cell &cell : cells) {
+        std::vector<uint32_t> block;
+        for (const uint32_t i : cell.members)
+            block.insert(block.end(), particles_.begin() + size_t(i) * per_item_,
+                         particles_.begin() + size_t(i + 1) * per_item_);
         const Colouring c = colour_items(block, per_item_, inv_mass);
-        for (uint32_t k = 0; k < c.order.size(); ++k) whole[placed + k] = members[c.order[k]];
+        for (uint32_t k = 0; k < c.order.size(); ++k) whole[placed + k] = cell.members[c.order[k]];
         for (uint32_t colour = 0; colour < c.colours(); ++colour)
             ranges_.push_back({placed + c.begin[colour], placed + c.begin[colour + 1], passes, independent,
-                               d < domains && domains > 1 ? d : kNoDomain});
+                               cut ? cell.first : kNoDomain, cut ? cell.first + cell.size - 1 : kNoDomain});
         colours_ = std::max(colours_, c.colours());
-        placed += uint32_t(members.size());
+        placed += uint32_t(cell.members.size());
     }
     reorder(whole);
 }

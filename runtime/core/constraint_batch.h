@@ -8,14 +8,18 @@
 // still wants pass k" a prefix of the ranges. With the coloured solver, each
 // pass count's items are further ordered by colour, one range per colour, and
 // a range's items share no particle. A large pass count's items are first cut
-// into domains: contiguous stretches of particle indices, an item going to
-// the domain its movable particles all lie in, or to the boundary when they
-// straddle two. Domains share no particle, so they are projected side by
-// side, one thread to a stretch of the cloth with no barrier between its
-// colours; the boundary follows. The number of domains is fixed by the
-// items, never by the thread count, so every thread count projects in the
-// same order. Items whose particles are all immovable are inert: stored and
-// counted, never projected.
+// into domains: contiguous stretches of particle indices. An item goes to the
+// cell of its movable particles: the smallest aligned block of 1, 2, 4 or 8
+// domains they all lie in (a single domain, or the boundary between two
+// halves of a block). Cells are ordered by size, then position: the domains,
+// then the boundaries inside pairs, then inside fours, then the middle. Cells
+// of one size share no particle, and a cell follows every cell it contains,
+// so a thread that owns a block's domains projects the block's cells too, in
+// this order, with no barrier, while the data is in its cache; only cells
+// spanning two threads' domains wait for the others. The number of domains is
+// fixed by the items, never by the thread count, so every thread count
+// projects in the same order. Items whose particles are all immovable are
+// inert: stored and counted, never projected.
 #include <tether/plugin.h>
 
 #include <cstddef>
@@ -35,7 +39,10 @@ public:
         uint32_t begin, end;  // slots
         uint32_t passes;      // projected in passes 0 .. passes-1
         bool independent;     // no two items share a particle
-        uint32_t domain;      // kNoDomain, or the domain all of the range's items lie in
+        // Its cell: the domains first_domain .. last_domain its items lie in;
+        // kNoDomain in both when the pass count is not cut into domains.
+        uint32_t first_domain, last_domain;
+        bool in_cell() const { return first_domain != kNoDomain; }
     };
     static constexpr uint32_t kNoDomain = UINT32_MAX;
     // Domains a pass count's items are cut into, when there are at least
@@ -77,8 +84,8 @@ public:
 
 private:
     void reorder(const std::vector<uint32_t> &order);
-    // Orders one pass count's items [begin, end) domain by domain, then the
-    // boundary, each coloured, and appends their ranges.
+    // Orders one pass count's items [begin, end) cell by cell, each coloured,
+    // and appends their ranges.
     void colour_domains(uint32_t begin, uint32_t end, uint32_t passes, bool independent,
                         const std::vector<float> &inv_mass);
 

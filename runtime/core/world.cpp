@@ -257,7 +257,7 @@ void World::relax(const tether_step &step) {
             // Gauss–Seidel ranges of every group still relaxing are adjacent
             // slots: one call takes them all.
             const std::vector<ConstraintBatch::Range> &ranges = b.ranges();
-            const ConstraintBatch::Range none{0, 0, 0, false, ConstraintBatch::kNoDomain};
+            const ConstraintBatch::Range none{0, 0, 0, false, ConstraintBatch::kNoDomain, ConstraintBatch::kNoDomain};
             ConstraintBatch::Range merged = none;
             for (size_t i = 0; i < ranges.size(); ++i) {
                 const ConstraintBatch::Range &r = ranges[i];
@@ -268,13 +268,11 @@ void World::relax(const tether_step &step) {
                 }
                 if (merged.end > merged.begin) project(b, merged, s);
                 merged = none;
-                if (r.independent && r.domain != ConstraintBatch::kNoDomain) {
-                    // A pass count's domains are adjacent ranges: one parallel call takes them all.
+                if (r.independent && r.in_cell()) {
+                    // A pass count's cells are adjacent ranges: one parallel call takes them all.
                     size_t last = i + 1;
-                    while (last < ranges.size() && ranges[last].domain != ConstraintBatch::kNoDomain &&
-                           ranges[last].passes == r.passes)
-                        ++last;
-                    project_domains(b, &ranges[i], uint32_t(last - i), s);
+                    while (last < ranges.size() && ranges[last].in_cell() && ranges[last].passes == r.passes) ++last;
+                    project_cells(b, &ranges[i], uint32_t(last - i), s);
                     i = last - 1;
                     continue;
                 }
@@ -320,9 +318,16 @@ void project_share(void *context, uint32_t worker, uint32_t workers) {
     if (end > begin) r.kind->project(r.view, r.items + size_t(begin) * r.kind->item_size, end - begin, r.step);
 }
 
-// A pass count's domains, side by side: worker w takes the domains
-// d with d·workers/kDomains = w, a stretch of particles, colour by colour.
-struct SplitDomains {
+// A pass count's cells: worker w owns the domains d with d·workers/kDomains
+// = w, a stretch of particles, and projects, in order, every cell whose
+// domains it all owns; the cells that span two workers' domains wait.
+uint32_t owner(uint32_t domain, uint32_t workers) { return uint32_t(uint64_t(domain) * workers / ConstraintBatch::kDomains); }
+
+bool one_owner(const ConstraintBatch::Range &r, uint32_t workers) {
+    return owner(r.first_domain, workers) == owner(r.last_domain, workers);
+}
+
+struct SplitCells {
     ConstraintBatch *batch;
     tether_particles *view;
     const ConstraintBatch::Range *ranges;
@@ -330,26 +335,33 @@ struct SplitDomains {
     const tether_step *step;
 };
 
-void project_domains_share(void *context, uint32_t worker, uint32_t workers) {
-    const SplitDomains &j = *static_cast<SplitDomains *>(context);
+void project_cells_share(void *context, uint32_t worker, uint32_t workers) {
+    const SplitCells &j = *static_cast<SplitCells *>(context);
     const tether_constraint_kind *kind = j.batch->kind();
     for (uint32_t i = 0; i < j.count; ++i) {
         const ConstraintBatch::Range &r = j.ranges[i];
-        if (uint64_t(r.domain) * workers / ConstraintBatch::kDomains != worker) continue;
-        kind->project(j.view, j.batch->slot(r.begin), r.end - r.begin, j.step);
+        if (one_owner(r, workers) && owner(r.first_domain, workers) == worker)
+            kind->project(j.view, j.batch->slot(r.begin), r.end - r.begin, j.step);
     }
 }
 
 }  // namespace
 
-void World::project_domains(ConstraintBatch &b, const ConstraintBatch::Range *ranges, uint32_t count,
-                            const tether_step &step) {
-    StageTimer timer(profile_.get(), b.kind(), "constraint ", b.kind()->name);
-    tether_step s = step;
-    s.independent = 1;
-    SplitDomains split{&b, &view_, ranges, count, &s};
-    if (pool_) pool_->run(project_domains_share, &split);
-    else project_domains_share(&split, 0, 1);
+void World::project_cells(ConstraintBatch &b, const ConstraintBatch::Range *ranges, uint32_t count,
+                          const tether_step &step) {
+    {
+        StageTimer timer(profile_.get(), b.kind(), "constraint ", b.kind()->name);
+        tether_step s = step;
+        s.independent = 1;
+        SplitCells split{&b, &view_, ranges, count, &s};
+        if (pool_) pool_->run(project_cells_share, &split);
+        else project_cells_share(&split, 0, 1);
+    }
+    // Cells of one worker's domains sit inside those spanning several, and
+    // come before them: the spanning ones follow, in order.
+    const uint32_t workers = pool_ ? pool_->size() : 1;
+    for (uint32_t i = 0; i < count; ++i)
+        if (!one_owner(ranges[i], workers)) project(b, ranges[i], step);
 }
 
 void World::project(ConstraintBatch &b, const ConstraintBatch::Range &r, const tether_step &step) {

@@ -138,8 +138,8 @@ private:
     void detect(const tether_step &s);
     void relax(const tether_step &s);
     void project(ConstraintBatch &b, const ConstraintBatch::Range &r, const tether_step &s);
-    void project_domains(ConstraintBatch &b, const ConstraintBatch::Range *ranges, uint32_t count,
-                         const tether_step &s);
+    void project_cells(ConstraintBatch &b, const ConstraintBatch::Range *ranges, uint32_t count,
+                       const tether_step &s);
     void prepare();
     // Records the watchdog's verdict and the kind with the largest error; returns false.
     bool stop(const Divergence &d);

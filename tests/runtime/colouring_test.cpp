@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
 #include <random>
 #include <set>
 
@@ -150,7 +151,7 @@ TEST(Colouring, BatchRangesAreIndependentAndCoverEveryActiveItem) {
     EXPECT_EQ(batch.active_in_pass(3), (items + 2) / 3);  // group 1's items
 }
 
-TEST(Colouring, LargeBatchesAreCutIntoDomainsThenTheBoundary) {
+TEST(Colouring, LargeBatchesAreCutIntoNestedCellsSmallestFirst) {
     using tether::ConstraintBatch;
     auto prepared = [](uint32_t n, ConstraintBatch &batch) {
         const uint32_t items = add_grid(batch, n, [](uint32_t) { return 0u; });
@@ -161,39 +162,46 @@ TEST(Colouring, LargeBatchesAreCutIntoDomainsThenTheBoundary) {
     ConstraintBatch batch(&kItemKind);
     const uint32_t items = prepared(n, batch);
     ASSERT_GE(items, ConstraintBatch::kDomainItems);
-    auto domain = [&](uint32_t q) { return uint64_t(q) * ConstraintBatch::kDomains / particles; };
-    uint32_t covered = 0, previous = 0, boundary = 0;
-    bool in_boundary = false;
+    auto domain = [&](uint32_t q) { return uint32_t(uint64_t(q) * ConstraintBatch::kDomains / particles); };
+    uint32_t covered = 0;
+    std::map<uint32_t, uint32_t> items_in_cells_of_size;
+    std::pair<uint32_t, uint32_t> previous{1, 0};  // (size, first) of the last cell
     for (const ConstraintBatch::Range &r : batch.ranges()) {
         EXPECT_TRUE(r.independent);
-        if (r.domain == ConstraintBatch::kNoDomain) {
-            in_boundary = true;
-        } else {
-            EXPECT_FALSE(in_boundary) << "a domain's range after the boundary's";
-            EXPECT_GE(r.domain, previous);
-            previous = r.domain;
-        }
+        ASSERT_TRUE(r.in_cell());
+        const uint32_t size = r.last_domain - r.first_domain + 1;
+        // An aligned block: 1, 2, 4 or 8 domains starting at a multiple of its size.
+        EXPECT_EQ(size & (size - 1), 0u);
+        EXPECT_EQ(r.first_domain % size, 0u);
+        EXPECT_LE(r.last_domain, ConstraintBatch::kDomains - 1);
+        // Smaller cells first, each size left to right: a cell follows every cell inside it.
+        const std::pair<uint32_t, uint32_t> cell{size, r.first_domain};
+        EXPECT_GE(cell, previous);
+        previous = cell;
         std::set<uint32_t> touched;
         for (uint32_t s = r.begin; s < r.end; ++s) {
             const Item &item = *reinterpret_cast<const Item *>(batch.slot(s));
             EXPECT_TRUE(touched.insert(item.a).second && touched.insert(item.b).second);
-            if (r.domain == ConstraintBatch::kNoDomain) {
-                EXPECT_NE(domain(item.a), domain(item.b)) << "a boundary item inside one domain";
-                ++boundary;
-            } else {
-                EXPECT_EQ(domain(item.a), r.domain);
-                EXPECT_EQ(domain(item.b), r.domain);
-            }
+            const uint32_t lo = std::min(domain(item.a), domain(item.b)), hi = std::max(domain(item.a), domain(item.b));
+            EXPECT_GE(lo, r.first_domain);
+            EXPECT_LE(hi, r.last_domain);
+            // The smallest such cell: the item straddles its two halves.
+            if (size > 1) EXPECT_LT(lo, r.first_domain + size / 2) << "fits the cell's right half";
+            if (size > 1) EXPECT_GE(hi, r.first_domain + size / 2) << "fits the cell's left half";
+            ++items_in_cells_of_size[size];
         }
         covered += r.end - r.begin;
     }
     EXPECT_EQ(covered, items);
-    EXPECT_EQ(previous, ConstraintBatch::kDomains - 1);
-    // The reference cloth's domains are stretches of 16 rows: 7 cuts, each
-    // crossed by a row's vertical and diagonal sticks.
-    EXPECT_EQ(boundary, (ConstraintBatch::kDomains - 1) * (2 * n - 1));
+    // The reference cloth's domains are stretches of 16 rows; each of the 7
+    // cuts between them is crossed by a row's vertical and diagonal sticks:
+    // 4 cuts inside pairs, 2 inside fours, 1 in the middle.
+    EXPECT_EQ(items_in_cells_of_size[2], 4 * (2 * n - 1));
+    EXPECT_EQ(items_in_cells_of_size[4], 2 * (2 * n - 1));
+    EXPECT_EQ(items_in_cells_of_size[8], 1 * (2 * n - 1));
+    EXPECT_EQ(items_in_cells_of_size[1], items - 7 * (2 * n - 1));
 
     ConstraintBatch small(&kItemKind);
     ASSERT_LT(prepared(32, small), ConstraintBatch::kDomainItems);
-    for (const ConstraintBatch::Range &r : small.ranges()) EXPECT_EQ(r.domain, ConstraintBatch::kNoDomain);
+    for (const ConstraintBatch::Range &r : small.ranges()) EXPECT_FALSE(r.in_cell());
 }
