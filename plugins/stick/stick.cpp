@@ -496,7 +496,8 @@ constexpr const char *kCounterNames[] = {"shake_fallbacks", nullptr};
 
 void counters(const void *items, uint32_t count, uint64_t *totals) noexcept {
     const Stick *sticks = static_cast<const Stick *>(items);
-    for (uint32_t i = 0; i < count; ++i) totals[0] += sticks[i].fallbacks;
+    for (uint32_t i = 0; i < count; ++i)
+        if (sticks[i].shake) totals[0] += sticks[i].fallbacks;  // other sticks keep r² or λ in that word
 }
 
 void residual(const tether_particles *p, const void *items, uint32_t count, double *sum_sq,

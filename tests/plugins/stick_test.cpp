@@ -431,6 +431,20 @@ TEST(StickShake, FallsBackToTheSeedsStepWhenTheStartDirectionCannotReachAndCount
     EXPECT_EQ(std::string(stick().counter_names[0]), "shake_fallbacks");
 }
 
+// The counter's word holds other state in sticks that are not SHAKE (r² or
+// the compliant multiplier): only SHAKE sticks count.
+TEST(StickShake, OnlyShakeSticksCountFallbacks) {
+    Particles p(4);
+    for (uint32_t i = 0; i < 4; ++i) p.place(i, {float(i), 0.5f * float(i), 0});
+    Items items(stick(), 3);
+    items.set("a", 0, 0).set("b", 1, 0);  // rigid, exact
+    items.set("a", 1, 1).set("b", 2, 1).set("approx", true, 1);
+    items.set("a", 2, 2).set("b", 3, 2).set("compliance", 1e-3, 2);
+    ASSERT_EQ(items.init(stick().init, p.view()), "");
+    tether_test::project(stick(), p, items);
+    EXPECT_EQ(tether_test::counters(stick(), items), std::vector<uint64_t>{0});
+}
+
 // draw(): one line per stick between its ends, white at rest, redder the
 // more it is stretched and bluer the more it is compressed, saturating at 20%.
 TEST(Stick, DrawsEachStickColouredByItsStrain) {
