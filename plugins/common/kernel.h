@@ -21,16 +21,24 @@ inline Vec cross(Vec p, Vec q) { return {p.y * q.z - p.z * q.y, p.z * q.x - p.x 
 inline Vec unit(Vec p) { return (1.0f / std::sqrt(dot(p, p))) * p; }
 inline Vec at(const float *x, const float *y, const float *z, uint32_t i) { return {x[i], y[i], z[i]}; }
 
+// Moves particle i by d when its weight w (its share of a correction,
+// 0 for an immovable particle) is not 0. An immovable particle is never
+// written, not even with its own value: the host projects items that share
+// only immovable particles at the same time, on different threads.
+inline void move_particle(float *__restrict x, float *__restrict y, float *__restrict z, uint32_t i, float w,
+                          Vec d) {
+    if (w == 0.0f) return;
+    x[i] += d.x;
+    y[i] += d.y;
+    z[i] += d.z;
+}
+
 // Moves a by +sa·d and b by −sb·d: a stick-like correction, with sa and sb
 // each end's share (w/(w_a + w_b)) times the step, so Σ m·Δx = 0.
 inline void move_pair(float *__restrict x, float *__restrict y, float *__restrict z, uint32_t a, uint32_t b,
                       float sa, float sb, float dx, float dy, float dz) {
-    x[a] += sa * dx;
-    y[a] += sa * dy;
-    z[a] += sa * dz;
-    x[b] -= sb * dx;
-    y[b] -= sb * dy;
-    z[b] -= sb * dz;
+    move_particle(x, y, z, a, sa, {sa * dx, sa * dy, sa * dz});
+    move_particle(x, y, z, b, sb, {-sb * dx, -sb * dy, -sb * dz});
 }
 
 // A kind's residual as the ABI asks: *sum_sq += Σ e², *max = max(*max, e),

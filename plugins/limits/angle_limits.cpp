@@ -29,6 +29,7 @@ struct Bend {
 };
 
 using tether_kernel::at;
+using tether_kernel::move_particle;
 using tether_kernel::unit;
 using tether_kernel::Vec;
 
@@ -143,9 +144,9 @@ void step(tether_particles *p, const Bend &c, float C, Vec ga, Vec gb, Vec gc) {
     if (!(S > 0.0f)) return;
     const float lambda = -C / S;
     const Vec da = (lambda * c.wa) * ga, db = (lambda * c.wb) * gb, dc = (lambda * c.wc) * gc;
-    p->x[c.a] += da.x, p->y[c.a] += da.y, p->z[c.a] += da.z;
-    p->x[c.b] += db.x, p->y[c.b] += db.y, p->z[c.b] += db.z;
-    p->x[c.c] += dc.x, p->y[c.c] += dc.y, p->z[c.c] += dc.z;
+    move_particle(p->x, p->y, p->z, c.a, c.wa, da);
+    move_particle(p->x, p->y, p->z, c.b, c.wb, db);
+    move_particle(p->x, p->y, p->z, c.c, c.wc, dc);
 }
 
 // Newton steps toward the bound a violation broke, repeated on the remaining

@@ -81,8 +81,9 @@ void project(tether_particles *p, void *items, uint32_t count, const tether_step
         const float dx = x[c.b] - x[c.a], dy = y[c.b] - y[c.a], dz = z[c.b] - z[c.a];
         const float d2 = dx * dx + dy * dy + dz * dz;
         const float l = std::sqrt(d2);
-        float s = 1.0f - std::clamp(l, c.min, c.max) / l;
-        s = d2 > kCoincidentSq ? s : 0.0f;
+        const float s = 1.0f - std::clamp(l, c.min, c.max) / l;
+        // Most limits hold (a long-range attachment nearly always): they write nothing.
+        if (!(s != 0.0f && d2 > kCoincidentSq)) continue;
         tether_kernel::move_pair(x, y, z, c.a, c.b, c.wa * s, c.wb * s, dx, dy, dz);
     }
 }

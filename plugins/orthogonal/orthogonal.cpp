@@ -22,6 +22,7 @@ struct Orthogonal {
 };
 
 using tether_kernel::at;
+using tether_kernel::move_particle;
 using tether_kernel::Vec;
 
 int init(const tether_particles *p, void *item, char *err, size_t err_size) noexcept {
@@ -76,9 +77,9 @@ void project(tether_particles *p, void *items, uint32_t count, const tether_step
             ++c.fallbacks;
         }
         const Vec da = (lambda * c.wa) * vg, db = (lambda * c.wb) * ug, dO = (-lambda * c.wo) * (ug + vg);
-        x[c.a] += da.x, y[c.a] += da.y, z[c.a] += da.z;
-        x[c.b] += db.x, y[c.b] += db.y, z[c.b] += db.z;
-        x[c.o] += dO.x, y[c.o] += dO.y, z[c.o] += dO.z;
+        move_particle(x, y, z, c.a, c.wa, da);
+        move_particle(x, y, z, c.b, c.wb, db);
+        move_particle(x, y, z, c.o, c.wo, dO);
     }
 }
 

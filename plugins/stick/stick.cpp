@@ -4,6 +4,8 @@
 // Every correction is scaled by the host's over-relaxation ω = 1 +
 // s->over_relaxation (SOR); at ω = 1 the hot loops are instantiated without
 // the multiply, the code and bits of the plain kernel.
+#include "../common/kernel.h"
+
 #include <tether/plugin.h>
 
 #include <algorithm>
@@ -137,8 +139,8 @@ inline void move_apart(tether_particles *p, const Stick &c, float ka, float kb) 
     } else {
         u[0] = 1.0f, u[1] = 0.0f, u[2] = 0.0f;
     }
-    p->x[c.a] -= ka * u[0], p->y[c.a] -= ka * u[1], p->z[c.a] -= ka * u[2];
-    p->x[c.b] += kb * u[0], p->y[c.b] += kb * u[1], p->z[c.b] += kb * u[2];
+    tether_kernel::move_particle(p->x, p->y, p->z, c.a, ka, {-ka * u[0], -ka * u[1], -ka * u[2]});
+    tether_kernel::move_particle(p->x, p->y, p->z, c.b, kb, {kb * u[0], kb * u[1], kb * u[2]});
 }
 
 // A rigid stick: the ends go r apart in one projection, mass-weighted.
@@ -167,8 +169,8 @@ inline void project_compliant(tether_particles *p, Stick &c, const tether_step *
     c.lambda += dlambda;
     const float k = -dlambda / len;  // per unit δ
     const float ka = p->inv_mass[c.a] * k, kb = p->inv_mass[c.b] * k;
-    x[c.a] += ka * dx, y[c.a] += ka * dy, z[c.a] += ka * dz;
-    x[c.b] -= kb * dx, y[c.b] -= kb * dy, z[c.b] -= kb * dz;
+    tether_kernel::move_particle(x, y, z, c.a, ka, {ka * dx, ka * dy, ka * dz});
+    tether_kernel::move_particle(x, y, z, c.b, kb, {-kb * dx, -kb * dy, -kb * dz});
 }
 
 // The classic projection along the current direction, exact.
@@ -183,8 +185,8 @@ inline void project_classic(tether_particles *p, const Stick &c, float omega) {
     const float f = factor(d2, -c.rest) * omega;
     const Weights w = weights(p, c);
     const float sa = w.a * f, sb = w.b * f;
-    x[c.a] += sa * dx, y[c.a] += sa * dy, z[c.a] += sa * dz;
-    x[c.b] -= sb * dx, y[c.b] -= sb * dy, z[c.b] -= sb * dz;
+    tether_kernel::move_particle(x, y, z, c.a, w.a, {sa * dx, sa * dy, sa * dz});
+    tether_kernel::move_particle(x, y, z, c.b, w.b, {-sb * dx, -sb * dy, -sb * dz});
 }
 
 // SHAKE (Ryckaert, Ciccotti, Berendsen 1977): correct along d, the stick's
@@ -229,8 +231,8 @@ inline void project_shake(tether_particles *p, Stick &c, float omega) {
     // δ' = δ + g·d: a moves by −w_a/(w_a+w_b)·g·d, b by +w_b/(w_a+w_b)·g·d.
     const Weights w = weights(p, c);
     const float ga = w.a * g, gb = w.b * g;
-    x[c.a] -= ga * dxo, y[c.a] -= ga * dyo, z[c.a] -= ga * dzo;
-    x[c.b] += gb * dxo, y[c.b] += gb * dyo, z[c.b] += gb * dzo;
+    tether_kernel::move_particle(x, y, z, c.a, ga, {-ga * dxo, -ga * dyo, -ga * dzo});
+    tether_kernel::move_particle(x, y, z, c.b, gb, {gb * dxo, gb * dyo, gb * dzo});
 }
 
 // With δ = x_b − x_a, moving a by wa·s·δ and b by −wb·s·δ makes |δ'| = r: a
@@ -264,7 +266,8 @@ inline void project_one(tether_particles *p, Positions q, Stick &c, const tether
     float f = factor(d2, c.rest_sq);
     if constexpr (Relaxed) f *= omega;  // off the plain path's dependency chain
     const float sa = c.wa * f, sb = (1.0f - c.wa) * f;
-    x[c.a] += sa * dx, y[c.a] += sa * dy, z[c.a] += sa * dz;
+    // a is the heavier end, so the one that may be immovable (wa = 0): never written then.
+    if (c.wa != 0.0f) x[c.a] += sa * dx, y[c.a] += sa * dy, z[c.a] += sa * dz;
     x[c.b] -= sb * dx, y[c.b] -= sb * dy, z[c.b] -= sb * dz;
 }
 
@@ -298,7 +301,8 @@ inline bool project_eight(tether_particles *p, Stick *c, __m256 omega) {
     const __m256i ib = _mm256_castps_si256(_mm256_shuffle_ps(t0, t2, 0xEE));
     const __m256 rest_sq = _mm256_shuffle_ps(t1, t3, 0x44);
     const __m256 wa = _mm256_shuffle_ps(t1, t3, 0xEE);
-    if (_mm256_movemask_ps(wa)) return false;  // a negative wa: scalar path
+    // wa < 0 (compliant, SHAKE) or 0 (a is immovable, and must not be stored to): the scalar path.
+    if (_mm256_movemask_ps(_mm256_cmp_ps(wa, _mm256_setzero_ps(), _CMP_GT_OQ)) != 0xFF) return false;
 
     const __m256i lanes = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
     const uint32_t a0 = c[0].a, b0 = c[0].b;
@@ -408,7 +412,8 @@ inline bool project_sixteen(tether_particles *p, Stick *c, __m512 omega) {
     const __m512 rest_sq = _mm512_permutex2var_ps(rw01, low_halves, rw23);
     const __m512 wa = _mm512_permutex2var_ps(rw01, high_halves, rw23);
     const __m512i zero = _mm512_setzero_si512();
-    if (_mm512_cmplt_epi32_mask(_mm512_castps_si512(wa), zero)) return false;  // a negative wa: scalar path
+    // wa < 0 (compliant, SHAKE) or 0 (a is immovable, and must not be stored to): the scalar path.
+    if (_mm512_cmp_ps_mask(wa, _mm512_setzero_ps(), _CMP_GT_OQ) != 0xFFFF) return false;
 
     const __m512i lanes = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
     const uint32_t a0 = c[0].a, b0 = c[0].b;

@@ -135,6 +135,23 @@ TEST(DistanceLimits, MinPushesOnlyAndMaxPullsOnly) {
     EXPECT_NEAR(distance(strut.p, 0, 1), 1.0f, 1e-6f); // pushed out to 1
 }
 
+// Not even stored to with its own value: items sharing an immovable particle
+// (long-range attachments to a held corner) run on several threads at once.
+// A store of x + 0 would turn the corner's −0 into +0.
+TEST(DistanceLimits, AnImmovableEndIsNeverStoredTo) {
+    for (const char *name : {"max_distance", "min_distance"}) {
+        SCOPED_TRACE(name);
+        Pair held(name, name == std::string("max_distance") ? 2.0f : 0.5f);
+        held.p.inv_mass[0] = 0;
+        held.p.x[0] = held.p.y[0] = held.p.z[0] = -0.0f;
+        held.items.set(name == std::string("max_distance") ? "max" : "min", 1.0);
+        ASSERT_EQ(held.init(), "");
+        held.project();
+        EXPECT_NEAR(distance(held.p, 0, 1), 1.0f, 1e-6f);
+        EXPECT_TRUE(std::signbit(held.p.x[0]) && std::signbit(held.p.y[0]) && std::signbit(held.p.z[0]));
+    }
+}
+
 TEST(DistanceLimits, ImmovableEndStaysAndCoincidentEndsStayFinite) {
     Pair fixed("min_distance", 0.5f);
     fixed.p.inv_mass[0] = 0;

@@ -58,8 +58,10 @@ void project(tether_particles *p, void *items, uint32_t count, const tether_step
         const float dlambda = (-(length - s.rest) - at * s.lambda) / (wa + wb + at);
         s.lambda += dlambda;
         const float k = dlambda / length;  // Δλ·n = Δλ·δ/|δ|
-        p->x[s.a] -= wa * k * dx, p->y[s.a] -= wa * k * dy, p->z[s.a] -= wa * k * dz;
-        p->x[s.b] += wb * k * dx, p->y[s.b] += wb * k * dy, p->z[s.b] += wb * k * dz;
+        // An immovable end (w = 0) is not stored to: other threads may be
+        // projecting springs that share it (docs/plugin-abi.md, Threading).
+        if (wa > 0) p->x[s.a] -= wa * k * dx, p->y[s.a] -= wa * k * dy, p->z[s.a] -= wa * k * dz;
+        if (wb > 0) p->x[s.b] += wb * k * dx, p->y[s.b] += wb * k * dy, p->z[s.b] += wb * k * dz;
     }
 }
 

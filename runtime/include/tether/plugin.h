@@ -15,8 +15,9 @@
  * over the host's structure-of-arrays particle storage. Items are fixed-size
  * records that the host owns and fills from the scene's parameters through the
  * kind's parameter schema, so a plugin never parses input and never allocates
- * per item. Callbacks run on the host's thread, must not keep pointers past the
- * call, and must not call back into the host except through tether_host.
+ * per item. Callbacks run on the host's threads (see tether_step.independent),
+ * must not keep pointers past the call, and must not call back into the host
+ * except through tether_host.
  *
  * Versioning: TETHER_ABI_VERSION changes when a struct here changes in a way
  * an existing plugin would misread. Kind structs start with their own size, so
@@ -41,7 +42,8 @@ typedef struct tether_particles {
     float *x, *y, *z;          /* position */
     float *px, *py, *pz;       /* previous position (Verlet's x*) */
     float *ax, *ay, *az;       /* acceleration of this particle on top of gravity */
-    const float *inv_mass;     /* 0 = immovable: no callback may move such a particle */
+    const float *inv_mass;     /* 0 = immovable: no callback may move such a particle,
+                                  nor store to it (items sharing it may run at once) */
 } tether_particles;
 
 /* What a callback knows about the step it runs in. */
@@ -51,9 +53,10 @@ typedef struct tether_step {
     uint32_t pass;             /* relaxation pass, 0 .. passes-1; 0 marks a fresh (sub)step */
     uint32_t passes;
     uint64_t step;             /* steps completed before this one */
-    uint32_t independent;      /* 1: the items of this call share no particle, so
-                                  they may be projected in any order (SIMD lanes);
-                                  the host may split such a call across threads */
+    uint32_t independent;      /* 1: the items of this call share no movable
+                                  particle, so they may be projected in any order
+                                  (SIMD lanes); the host may run several such calls
+                                  of one kind at once, on different threads */
     float over_relaxation;     /* ω − 1 for successive over-relaxation: a kind that
                                   honours it moves each correction (1 + this) times
                                   as far (stick does). 0 = plain projection, which
