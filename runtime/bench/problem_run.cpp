@@ -4,6 +4,7 @@
 #include "lua/lua_handles.h"
 
 #include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -18,9 +19,10 @@ constexpr const char *world_keys[] = {"integrator", "substeps", "passes",     "i
 
 std::string text_of(lua_State *L, int index) {
     if (lua_type(L, index) == LUA_TNUMBER) {
+        // The shortest text that reads back as the same double: 0.9, not 0.90000000000000002.
         char buf[32];
-        std::snprintf(buf, sizeof buf, "%.17g", lua_tonumber(L, index));
-        return buf;
+        const std::to_chars_result r = std::to_chars(buf, buf + sizeof buf, lua_tonumber(L, index));
+        return std::string(buf, r.ptr);
     }
     if (lua_type(L, index) == LUA_TBOOLEAN) return lua_toboolean(L, index) ? "true" : "false";
     return lua_tostring(L, index) ? lua_tostring(L, index) : "";

@@ -186,8 +186,10 @@ TEST(Colouring, LargeBatchesAreCutIntoNestedCellsSmallestFirst) {
             EXPECT_GE(lo, r.first_domain);
             EXPECT_LE(hi, r.last_domain);
             // The smallest such cell: the item straddles its two halves.
-            if (size > 1) EXPECT_LT(lo, r.first_domain + size / 2) << "fits the cell's right half";
-            if (size > 1) EXPECT_GE(hi, r.first_domain + size / 2) << "fits the cell's left half";
+            if (size > 1) {
+                EXPECT_LT(lo, r.first_domain + size / 2) << "fits the cell's right half";
+                EXPECT_GE(hi, r.first_domain + size / 2) << "fits the cell's left half";
+            }
             ++items_in_cells_of_size[size];
         }
         covered += r.end - r.begin;
