@@ -6,10 +6,15 @@
 
 #include "../common/kernel.h"
 
+#if defined(__AVX2__)
+#include <immintrin.h>
+#endif
+
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdio>
+#include <cstring>
 #include <iterator>
 #include <limits>
 
@@ -71,21 +76,102 @@ int init_range(const tether_particles *p, void *item, char *err, size_t err_size
 // The stick's exact step toward the nearest bound: with l = |δ| and
 // t = clamp(l, min, max), s = 1 − t/l is 0 inside the range, so an item that
 // holds moves nothing, and a violated one lands exactly on its bound.
-void project(tether_particles *p, void *items, uint32_t count, const tether_step *) noexcept {
+inline void project_one(float *__restrict x, float *__restrict y, float *__restrict z, const Range &c) {
+    const float dx = x[c.b] - x[c.a], dy = y[c.b] - y[c.a], dz = z[c.b] - z[c.a];
+    const float d2 = dx * dx + dy * dy + dz * dz;
+    const float l = std::sqrt(d2);
+    const float s = 1.0f - std::clamp(l, c.min, c.max) / l;
+    // Most limits hold (a long-range attachment nearly always): they write nothing.
+    if (!(s != 0.0f && d2 > kCoincidentSq)) return;
+    tether_kernel::move_pair(x, y, z, c.a, c.b, c.wa * s, c.wb * s, dx, dy, dz);
+}
+
+#if defined(__AVX2__)
+// A vector of independent items whose b ends are a run of consecutive
+// particles and whose a ends are one immovable particle (long-range
+// attachments to a held corner, coloured) or a run of movable ones: plain
+// vector loads and stores, the same operations as project_one() in the same
+// order, so the same bits. Returns false (nothing done) for any other vector.
+#if defined(__AVX512F__)
+using Floats = float __attribute__((vector_size(64)));
+using Mask = int32_t __attribute__((vector_size(64)));
+// Masked, all lanes: GCC 12 warns of the unmasked ones' undefined pass-through.
+inline Floats vector_sqrt(Floats v) { return Floats(_mm512_mask_sqrt_ps(__m512(v), 0xFFFF, __m512(v))); }
+inline Floats gather(const float *base, Mask at) {
+    return Floats(_mm512_mask_i32gather_ps(_mm512_setzero_ps(), 0xFFFF, __m512i(at), base, 4));
+}
+#else
+using Floats = float __attribute__((vector_size(32)));
+using Mask = int32_t __attribute__((vector_size(32)));
+inline Floats vector_sqrt(Floats v) { return Floats(_mm256_sqrt_ps(__m256(v))); }
+inline Floats gather(const float *base, Mask at) { return Floats(_mm256_i32gather_ps(base, __m256i(at), 4)); }
+#endif
+constexpr uint32_t kLanes = sizeof(Floats) / sizeof(float);
+
+inline bool all(Mask m) {
+    int32_t every = -1;
+    for (uint32_t k = 0; k < kLanes; ++k) every &= m[k];
+    return every != 0;
+}
+
+inline bool project_lanes(float *__restrict x, float *__restrict y, float *__restrict z, const Range *c) {
+    // The records' fields, lane k from record k (six words apart).
+    constexpr uint32_t kWords = sizeof(Range) / sizeof(float);
+    static_assert(sizeof(Range) % sizeof(float) == 0);
+    Mask lane, words;
+    for (uint32_t k = 0; k < kLanes; ++k) lane[k] = int32_t(k), words[k] = int32_t(k * kWords);
+    const float *base = reinterpret_cast<const float *>(c);
+    const Mask ia = Mask(gather(base + offsetof(Range, a) / 4, words));
+    const Mask ib = Mask(gather(base + offsetof(Range, b) / 4, words));
+    const Floats wa = gather(base + offsetof(Range, wa) / 4, words), wb = gather(base + offsetof(Range, wb) / 4, words);
+    const uint32_t a0 = c[0].a, b0 = c[0].b;
+    const bool one_a = c[0].wa == 0.0f;  // an immovable a, shared by every lane, never stored
+    const Mask a_ok = one_a ? (ia == int32_t(a0)) & (wa == 0.0f) : (ia == int32_t(a0) + lane) & (wa != 0.0f);
+    if (!all(a_ok & (ib == int32_t(b0) + lane) & (wb != 0.0f))) return false;
+    const Floats lo = gather(base + offsetof(Range, min) / 4, words), hi = gather(base + offsetof(Range, max) / 4, words);
+    const auto load = [](const float *at) {
+        Floats v;
+        std::memcpy(&v, at, sizeof v);
+        return v;
+    };
+    const auto store = [](float *at, Floats v) { std::memcpy(at, &v, sizeof v); };
+    const Floats xb = load(x + b0), yb = load(y + b0), zb = load(z + b0);
+    const Floats xa = one_a ? Floats{} + x[a0] : load(x + a0), ya = one_a ? Floats{} + y[a0] : load(y + a0),
+                 za = one_a ? Floats{} + z[a0] : load(z + a0);
+    const Floats dx = xb - xa, dy = yb - ya, dz = zb - za;
+    const Floats d2 = dx * dx + dy * dy + dz * dz;
+    const Floats l = vector_sqrt(d2);
+    const Floats t = l < lo ? lo : hi < l ? hi : l;  // std::clamp, lane by lane (NaN stays l)
+    const Floats s = 1.0f - t / l;
+    const Mask moves = (s != 0.0f) & (d2 > kCoincidentSq);
+    int32_t any = 0;
+    for (uint32_t k = 0; k < kLanes; ++k) any |= moves[k];
+    if (!any) return true;  // all hold: nothing is stored
+    const Floats sa = wa * s, sb = wb * s;
+    store(x + b0, moves ? xb + (-sb * dx) : xb), store(y + b0, moves ? yb + (-sb * dy) : yb),
+        store(z + b0, moves ? zb + (-sb * dz) : zb);
+    if (!one_a)
+        store(x + a0, moves ? xa + sa * dx : xa), store(y + a0, moves ? ya + sa * dy : ya),
+            store(z + a0, moves ? za + sa * dz : za);
+    return true;
+}
+#endif
+
+void project(tether_particles *p, void *items, uint32_t count, const tether_step *s) noexcept {
     float *__restrict x = p->x;
     float *__restrict y = p->y;
     float *__restrict z = p->z;
     const Range *__restrict list = static_cast<const Range *>(items);
-    for (uint32_t i = 0; i < count; ++i) {
-        const Range &c = list[i];
-        const float dx = x[c.b] - x[c.a], dy = y[c.b] - y[c.a], dz = z[c.b] - z[c.a];
-        const float d2 = dx * dx + dy * dy + dz * dz;
-        const float l = std::sqrt(d2);
-        const float s = 1.0f - std::clamp(l, c.min, c.max) / l;
-        // Most limits hold (a long-range attachment nearly always): they write nothing.
-        if (!(s != 0.0f && d2 > kCoincidentSq)) continue;
-        tether_kernel::move_pair(x, y, z, c.a, c.b, c.wa * s, c.wb * s, dx, dy, dz);
-    }
+    uint32_t i = 0;
+#if !defined(__AVX2__)
+    (void)s;
+#else
+    if (s->independent)
+        for (; i + kLanes <= count; i += kLanes)
+            if (!project_lanes(x, y, z, list + i))
+                for (uint32_t k = i; k < i + kLanes; ++k) project_one(x, y, z, list[k]);
+#endif
+    for (; i < count; ++i) project_one(x, y, z, list[i]);  // Gauss–Seidel: each sees its predecessors
 }
 
 // Relative violation: (min − l)/min below the range, (l − max)/max above it

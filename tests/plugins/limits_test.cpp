@@ -169,6 +169,55 @@ TEST(DistanceLimits, ImmovableEndStaysAndCoincidentEndsStayFinite) {
     EXPECT_EQ(same.p.pos(0), same.p.pos(1));  // no direction to push along: left alone
 }
 
+// One call over independent items (SIMD lanes where the ends are runs, or
+// attachments to one held particle) and the same items one call each give
+// the same bits, for every layout: some bounds hold, some are violated.
+TEST(DistanceLimits, EveryLayoutOfIndependentItemsAgreesWithOneByOneBitForBit) {
+    constexpr uint32_t kItems = 40, kParticles = 128;
+    using Ends = std::pair<uint32_t, uint32_t>;
+    const std::pair<const char *, Ends (*)(uint32_t)> layouts[] = {
+        {"attachments to a held particle", [](uint32_t k) { return Ends{0, 10 + k}; }},
+        {"runs", [](uint32_t k) { return Ends{1 + k, 60 + k}; }},
+        {"broken runs", [](uint32_t k) { return Ends{1 + k, 60 + k + (k >= 5 ? 2 : 0)}; }},
+        {"scattered", [](uint32_t k) { return Ends{1 + (k * 7) % kItems, 127 - k}; }},
+    };
+    for (const char *name : {"max_distance", "min_distance", "distance_range"})
+        for (const auto &[layout, ends] : layouts) {
+            SCOPED_TRACE(std::string(name) + ", " + layout);
+            Particles a(kParticles), b(kParticles);
+            for (uint32_t q = 0; q < kParticles; ++q)
+                for (Particles *p : {&a, &b})
+                    p->place(q, {float(q % 7) * 0.3f, float(q % 5) * 0.2f, float(q) * 0.01f}, q == 0 ? 0.0f : 1.0f);
+            const tether_constraint_kind &k = kind(name);
+            Items ia(k, kItems), ib(k, kItems);
+            for (uint32_t i = 0; i < kItems; ++i)
+                for (Items *items : {&ia, &ib}) {
+                    items->set("a", ends(i).first, i).set("b", ends(i).second, i);
+                    // Bounds around the distances here (0.1 to 2.1 m): some hold, some do not.
+                    if (k.param_count > 3) items->set("min", 0.4 + 0.02 * i, i).set("max", 0.9 + 0.02 * i, i);
+                    else items->set(name == std::string("max_distance") ? "max" : "min", 0.4 + 0.03 * i, i);
+                }
+            ASSERT_EQ(ia.init(k.init, a.view()), "");
+            ASSERT_EQ(ib.init(k.init, b.view()), "");
+            const tether_particles before = a.view();
+            uint32_t violated = 0;
+            for (uint32_t i = 0; i < kItems; ++i) {
+                double sum_sq = 0, error = 0;
+                k.residual(&before, static_cast<unsigned char *>(ia.data()) + i * k.item_size, 1, &sum_sq, &error);
+                violated += error > 0;
+            }
+            EXPECT_GT(violated, 4u);
+            EXPECT_LT(violated, kItems - 4);
+            tether_step together{}, alone{};
+            together.independent = 1;
+            tether_particles va = a.view(), vb = b.view();
+            k.project(&va, ia.data(), kItems, &together);
+            for (uint32_t i = 0; i < kItems; ++i)
+                k.project(&vb, static_cast<unsigned char *>(ib.data()) + i * k.item_size, 1, &alone);
+            for (uint32_t q = 0; q < kParticles; ++q) EXPECT_EQ(a.pos(q), b.pos(q)) << q;
+        }
+}
+
 TEST(DistanceLimits, ResidualIsTheRelativeViolation) {
     Pair pair("distance_range", 1.5f);
     pair.items.set("min", 0.5).set("max", 1.2);
