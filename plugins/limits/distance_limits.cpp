@@ -128,7 +128,8 @@ inline bool project_lanes(float *__restrict x, float *__restrict y, float *__res
     const bool one_a = c[0].wa == 0.0f;  // an immovable a, shared by every lane, never stored
     const Mask a_ok = one_a ? (ia == int32_t(a0)) & (wa == 0.0f) : (ia == int32_t(a0) + lane) & (wa != 0.0f);
     if (!all(a_ok & (ib == int32_t(b0) + lane) & (wb != 0.0f))) return false;
-    const Floats lo = gather(base + offsetof(Range, min) / 4, words), hi = gather(base + offsetof(Range, max) / 4, words);
+    const Floats lo = gather(base + offsetof(Range, min) / 4, words);
+    const Floats hi = gather(base + offsetof(Range, max) / 4, words);
     const auto load = [](const float *at) {
         Floats v;
         std::memcpy(&v, at, sizeof v);

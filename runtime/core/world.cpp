@@ -321,7 +321,9 @@ void project_share(void *context, uint32_t worker, uint32_t workers) {
 // A pass count's cells: worker w owns the domains d with d·workers/kDomains
 // = w, a stretch of particles, and projects, in order, every cell whose
 // domains it all owns; the cells that span two workers' domains wait.
-uint32_t owner(uint32_t domain, uint32_t workers) { return uint32_t(uint64_t(domain) * workers / ConstraintBatch::kDomains); }
+uint32_t owner(uint32_t domain, uint32_t workers) {
+    return uint32_t(uint64_t(domain) * workers / ConstraintBatch::kDomains);
+}
 
 bool one_owner(const ConstraintBatch::Range &r, uint32_t workers) {
     return owner(r.first_domain, workers) == owner(r.last_domain, workers);
