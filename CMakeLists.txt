@@ -36,6 +36,16 @@ if(TETHER_SANITIZE)
   add_link_options(${sanitize_flags})
 endif()
 
+option(TETHER_TSAN "Instrument everything with ThreadSanitizer (the coloured solver's threads)" OFF)
+if(TETHER_TSAN)
+  if(TETHER_SANITIZE)
+    message(FATAL_ERROR "TETHER_TSAN and TETHER_SANITIZE (or TETHER_FUZZ) exclude each other: use two build trees")
+  endif()
+  # Global for the same reason as above: plugins run on the pool's threads.
+  add_compile_options(-fsanitize=thread)
+  add_link_options(-fsanitize=thread)
+endif()
+
 include(GNUInstallDirs)
 # Same layout in the build tree and under an install prefix, so the
 # executable and the Lua module find plugins and the scene library relative
