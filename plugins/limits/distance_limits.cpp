@@ -87,11 +87,6 @@ inline void project_one(float *__restrict x, float *__restrict y, float *__restr
 }
 
 #if defined(__AVX2__)
-// A vector of independent items whose b ends are a run of consecutive
-// particles and whose a ends are one immovable particle (long-range
-// attachments to a held corner, coloured) or a run of movable ones: plain
-// vector loads and stores, the same operations as project_one() in the same
-// order, so the same bits. Returns false (nothing done) for any other vector.
 #if defined(__AVX512F__)
 using Floats = float __attribute__((vector_size(64)));
 using Mask = int32_t __attribute__((vector_size(64)));
@@ -114,6 +109,17 @@ inline bool all(Mask m) {
     return every != 0;
 }
 
+inline bool any(Mask m) {
+    int32_t some = 0;
+    for (uint32_t k = 0; k < kLanes; ++k) some |= m[k];
+    return some != 0;
+}
+
+// A vector of independent items whose b ends are a run of consecutive
+// particles and whose a ends are one immovable particle (long-range
+// attachments to a held corner, coloured) or a run of movable ones: plain
+// vector loads and stores, the same operations as project_one() in the same
+// order, so the same bits. Returns false (nothing done) for any other vector.
 inline bool project_lanes(float *__restrict x, float *__restrict y, float *__restrict z, const Range *c) {
     // The records' fields, lane k from record k (six words apart).
     constexpr uint32_t kWords = sizeof(Range) / sizeof(float);
@@ -145,9 +151,7 @@ inline bool project_lanes(float *__restrict x, float *__restrict y, float *__res
     const Floats t = l < lo ? lo : hi < l ? hi : l;  // std::clamp, lane by lane (NaN stays l)
     const Floats s = 1.0f - t / l;
     const Mask moves = (s != 0.0f) & (d2 > kCoincidentSq);
-    int32_t any = 0;
-    for (uint32_t k = 0; k < kLanes; ++k) any |= moves[k];
-    if (!any) return true;  // all hold: nothing is stored
+    if (!any(moves)) return true;  // all hold: nothing is stored
     const Floats sa = wa * s, sb = wb * s;
     store(x + b0, moves ? xb + (-sb * dx) : xb), store(y + b0, moves ? yb + (-sb * dy) : yb),
         store(z + b0, moves ? zb + (-sb * dz) : zb);
